@@ -145,7 +145,7 @@ int cmd_run(struct cli *c, int argc, char **argv)
 		cli_warn(c, &sc->warnings[i]);
 	struct folder fo = {dir, o.force, NULL};
 	struct progress prog = {c, sc->duration, 0.0};
-	struct world_recorder tap = {&prog, prog_sample, NULL};
+	struct world_recorder tap = {&prog, prog_sample, NULL, 1};
 	struct run_hooks hooks = {&tap, make_folder, &fo, without};
 	struct run_result r;
 	memset(&r, 0, sizeof r);

@@ -81,7 +81,7 @@ static ab_status run_metrics(const struct scenario *sc, const run_tables *table,
 	struct branch_rec br = {&acc, from ? from->t : 0.0};
 	if (from && from_acc) {
 		acc = *from_acc; /* the same configuration: the nominal run's, margin included */
-		rec = (struct world_recorder){&br, branch_sample, branch_event};
+		rec = (struct world_recorder){&br, branch_sample, branch_event, 1};
 	}
 	for (size_t k = 0; s == AB_OK && snaps && k < snaps->cap; k++) {
 		double t = (double)k * SNAP_DT;

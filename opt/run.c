@@ -242,7 +242,7 @@ static void sink_init(struct sink *k, const struct scenario *sc, trace *tr)
 	struct metrics_config mc;
 	run_metrics_config(sc, &mc);
 	metrics_begin(&k->acc, &mc);
-	k->rec = (struct world_recorder){k, sink_sample, sink_event};
+	k->rec = (struct world_recorder){k, sink_sample, sink_event, 1};
 }
 
 static const struct world_recorder *sink_recorder(struct sink *k)
@@ -471,7 +471,7 @@ static ab_status run_with_reactions(const struct scenario *sc, world *w, const r
 		s = ab_fail(err, AB_ENOMEM, "out of memory");
 	if (s == AB_OK) {
 		struct before b = {sink_recorder(alone), rec, t_r};
-		struct world_recorder r2 = {&b, before_sample, before_event};
+		struct world_recorder r2 = {&b, before_sample, before_event, b.own->lean && rec->lean};
 		s = world_advance(wb, t_r, &r2, err);
 		if (s == AB_OK) {
 			world_save(wb, snap);
@@ -516,7 +516,8 @@ ab_status run_execute(const struct scenario *sc, const run_tables *table, const 
 	res->world = w ? AB_OK : s;
 	if (s == AB_OK) {
 		struct both rec2 = {sink_recorder(main), hooks ? hooks->tap : NULL};
-		struct world_recorder rec = {&rec2, both_sample, both_event};
+		struct world_recorder rec = {&rec2, both_sample, both_event,
+		                             rec2.a->lean && (!rec2.b || !rec2.b->sample || rec2.b->lean)};
 		double t_r = first_reaction(sc);
 		if (isfinite(t_r) && t_r > 0.0 && t_r < sc->duration)
 			s = run_with_reactions(sc, w, table, &rec, t_r, hooks ? hooks->without : NULL, res, err);

@@ -306,7 +306,7 @@ static void rec_event(void *ctx, const struct world_event *e)
 
 struct world_recorder metrics_recorder(struct metrics_acc *a)
 {
-	return (struct world_recorder){a, rec_sample, rec_event};
+	return (struct world_recorder){a, rec_sample, rec_event, 1};
 }
 
 void metrics_compute(const struct metrics_config *mc, const struct world_sample *s, size_t n,

@@ -293,8 +293,9 @@ static size_t cell_of(double x, double x0, double h, size_t n, double *u)
 	return i;
 }
 
-/* Bicubic Hermite patch at (xi, s), both inside the grid: g[q] = value, d/dxi, d/ds, d2. */
-static void table_patch(const nt_table *t, double xi, double s, double g[NT_NQ][4])
+/* Bicubic Hermite patch at (xi, s), both inside the grid: g[q] = value, d/dxi, d/ds, d2;
+ * the first nm of them (1: the values only, what a load needs inside the grid). */
+static void table_patch(const nt_table *t, double xi, double s, double g[NT_NQ][4], int nm)
 {
 	double u, v, hu[4], du[4], hv[4], dv[4], w[4][16];
 	size_t i = cell_of(xi, t->x0, t->hx, t->nx, &u), j = cell_of(s, t->s0, t->hs, t->ns, &v);
@@ -316,7 +317,7 @@ static void table_patch(const nt_table *t, double xi, double s, double g[NT_NQ][
 	const double *nd[4] = {table_at(t, i, j), table_at(t, i, j + 1), table_at(t, i + 1, j),
 	                       table_at(t, i + 1, j + 1)};
 	for (int q = 0; q < NT_NQ; q++)
-		for (int m = 0; m < 4; m++) {
+		for (int m = 0; m < nm; m++) {
 			double sum = 0.0;
 			for (int c = 0; c < 4; c++)
 				for (int d = 0; d < 4; d++)
@@ -417,7 +418,7 @@ static void table_fill(nt_table *t, const struct corr *c)
 static double table_err_at(const nt_table *t, const struct corr *c, double xi, double s)
 {
 	double g[NT_NQ][4], v[NT_NQ][4], pk[NT_NQ], e = 0.0;
-	table_patch(t, xi, s, g);
+	table_patch(t, xi, s, g, 4);
 	corr_node(c, &t->k, xi, exp(s), v);
 	ints_to(&t->info.peak, pk);
 	for (int q = 0; q < NT_NQ; q++)
@@ -569,14 +570,16 @@ static const int nt_odd[NT_NQ] = {1, 0, 1, 1, 1, 1};
 ab_status nt_table_integrals(const nt_table *t, double xi, double eta, struct nt_integrals *v,
                              struct nt_integrals *d_xi, struct nt_integrals *d_eta)
 {
-	double g[NT_NQ][4], val[NT_NQ] = {0.0}, dx[NT_NQ] = {0.0}, de[NT_NQ] = {0.0};
+	double g[NT_NQ][4] = {{0.0}}, val[NT_NQ] = {0.0}, dx[NT_NQ] = {0.0}, de[NT_NQ] = {0.0};
 	ab_status st = AB_OK;
 	if (!isfinite(xi) || !isfinite(eta) || eta == 0.0) {
 		st = AB_EINPUT;
 	} else {
 		double ae = fabs(eta), sg = eta < 0.0 ? -1.0 : 1.0, s = log(ae);
 		double smax = t->s0 + t->hs * (double)(t->ns - 1), xmax = t->x0 + t->hx * (double)(t->nx - 1);
-		table_patch(t, fmin(fmax(xi, t->x0), xmax), fmin(fmax(s, t->s0), smax), g);
+		/* the derivatives when asked for, or for the extension beyond the grid */
+		int inside = xi >= t->x0 && xi <= xmax && s >= t->s0 && s <= smax;
+		table_patch(t, fmin(fmax(xi, t->x0), xmax), fmin(fmax(s, t->s0), smax), g, d_xi || d_eta || !inside ? 4 : 1);
 		for (int q = 0; q < NT_NQ; q++) {
 			table_extend(t, xi, s, g[q]);
 			double p = nt_odd[q] ? sg : 1.0;
@@ -599,7 +602,7 @@ ab_status nt_table_eval(const nt_table *t, double xi, double eta, double u1, dou
                         struct nt_loads_grad *grad)
 {
 	struct nt_integrals v, dx, de;
-	ab_status st = nt_table_integrals(t, xi, eta, &v, &dx, &de);
+	ab_status st = nt_table_integrals(t, xi, eta, &v, grad ? &dx : NULL, grad ? &de : NULL);
 	if (!isfinite(u1) || !isfinite(u2)) {
 		u1 = u2 = 0.0;
 		st = AB_EINPUT;

@@ -26,6 +26,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#define WORLD_MAX_STEPS 20000 /* [-] steps between two samples before the run is given up */
 #define SAT_ENTER 1e-6 /* [-] share of a limit inside which an order starts to count as saturated */
 #define SAT_LEAVE 1e-4 /* [-] share of a limit inside which it stops (hysteresis, see saturation_roots) */
 #define NFAIL_G (FAILURE_NKINDS + CTL_MAX_REACTIONS) /* failure and reaction roots of a ship */
@@ -56,11 +57,17 @@ struct world {
 	SUNContext sun;
 	void *cv;
 	N_Vector y, atol;
+	N_Vector yret;                          /* CVODES's last return: the state at t_ret */
+	N_Vector yk;                            /* a sample's state, interpolated within the last step */
 	SUNMatrix A;
 	SUNLinearSolver ls;
-	double t;                               /* [s] time reached */
+	double t;                               /* [s] time reached: the state is w->y there */
+	double t_ret;                           /* [s] time of CVODES's last return (>= t; NaN: none held) */
+	int ret;                                /* what that return was (CV_SUCCESS, CV_ROOT_RETURN, ...), held
+	                                           until the world reaches it */
 	long k_next;                            /* [-] index of the next sample (at k dt_out) */
 	long nrhs;
+	int nsteps_gap;                         /* steps since the last sample */
 	int started;                            /* the starting sample has been recorded */
 	int done;                               /* stopped (contact as asked, or a failure): no further advance */
 	char cv_msg[256];                       /* last message of CVODES */
@@ -142,7 +149,9 @@ static double clearance_at(world *w, const double *y, struct contact_result *r)
 	return contact_distance_warm(&w->hull[0], &pa, &w->hull[1], &pb, r, &w->warm);
 }
 
-static void eval(world *w, double t, const double *y, double *dy, struct world_sample *s)
+/* The right-hand side dy (may be NULL) and the sample s (may be NULL) at (t, y); a lean
+ * sample (no dy, `lean`) leaves the hull forces' breakdown zero and skips their model. */
+static void eval(world *w, double t, const double *y, double *dy, struct world_sample *s, int lean)
 {
 	struct ctl_view v;
 	make_view(w, t, y, &v);
@@ -156,7 +165,10 @@ static void eval(world *w, double t, const double *y, double *dy, struct world_s
 		struct ship_ext sum = {ext.X + wave.X, ext.Y + wave.Y, ext.N + wave.N};
 		struct hf_output f;
 		double dxs[SHIP_NX];
-		ship_derivs(&w->model[i], y + i * SHIP_NX, &o, &sum, dxs, &f);
+		if (dy || !lean)
+			ship_derivs(&w->model[i], y + i * SHIP_NX, &o, &sum, dxs, &f);
+		else
+			memset(&f, 0, sizeof f);
 		if (dy) {
 			memcpy(dy + i * SHIP_NX, dxs, sizeof dxs);
 			memcpy(dy + w->coff[i], dxc, (size_t)w->cfg.ship[i].law->nx * sizeof dxc[0]);
@@ -183,7 +195,7 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector dyv, void *ud)
 	for (int k = 0; k < w->nx; k++)
 		if (!isfinite(y[k]))
 			return 1; /* recoverable: CVODES retries with a smaller step */
-	eval(w, t, y, dy, NULL);
+	eval(w, t, y, dy, NULL, 0);
 	for (int k = 0; k < w->nx; k++)
 		if (!isfinite(dy[k]))
 			return 1;
@@ -287,13 +299,18 @@ static ab_status setup_cvodes(world *w, ab_error *err)
 	}
 	w->y = ab_alloc_fails() ? NULL : N_VNew_Serial(w->nx, w->sun);
 	w->atol = ab_alloc_fails() ? NULL : N_VNew_Serial(w->nx, w->sun);
+	w->yret = ab_alloc_fails() ? NULL : N_VNew_Serial(w->nx, w->sun);
+	w->yk = ab_alloc_fails() ? NULL : N_VNew_Serial(w->nx, w->sun);
 	w->cv = ab_alloc_fails() ? NULL : CVodeCreate(CV_BDF, w->sun);
-	if (!w->y || !w->atol || !w->cv)
+	if (!w->y || !w->atol || !w->yret || !w->yk || !w->cv)
 		return ab_fail(err, AB_ENOMEM, "out of memory creating the integrator");
 	/* every state defined from the start: the delayed helm's take their values only when
 	 * the failure begins, and CVODES reads the whole vector in its norms before that */
 	N_VConst(0.0, w->y);
 	N_VConst(0.0, w->atol);
+	N_VConst(0.0, w->yret);
+	N_VConst(0.0, w->yk);
+	w->t_ret = AB_NAN;
 	CVodeSetErrHandlerFn(w->cv, on_cvode_error, w);
 	return AB_OK;
 }
@@ -320,8 +337,9 @@ static ab_status start_cvodes(world *w, ab_error *err)
 	w->ls = w->A && !ab_alloc_fails() ? SUNLinSol_Dense(w->y, w->A, w->sun) : NULL;
 	if (!w->ls || ab_alloc_fails() || CVodeSetLinearSolver(w->cv, w->ls, w->A) < 0)
 		return ab_fail(err, AB_ENOMEM, "out of memory setting up the dense linear solver");
-	CVodeSetMaxNumSteps(w->cv, 20000);
+	CVodeSetMaxNumSteps(w->cv, WORLD_MAX_STEPS);
 	CVodeSetMaxStep(w->cv, 5.0); /* no step may jump over a short event window */
+	CVodeSetStopTime(w->cv, w->cfg.t_end); /* the last step ends at the end, not past it */
 	if (w->ng > 0 && ab_alloc_fails())
 		return ab_fail(err, AB_ENOMEM, "out of memory setting up the event roots");
 	if (w->ng > 0 && (f = CVodeRootInit(w->cv, w->ng, roots)) < 0)
@@ -702,17 +720,47 @@ static int handle_roots(world *w, const struct world_recorder *rec)
 	return changed;
 }
 
-static void record(world *w, const struct world_recorder *rec)
+/* The sample at (t, y) to the recorder; lean when the recorder needs no hull forces. */
+static void record_at(world *w, const struct world_recorder *rec, double t, const double *y)
 {
 	if (!rec || !rec->sample)
 		return;
 	struct world_sample s;
 	memset(&s, 0, sizeof s);
-	s.t = w->t;
+	s.t = t;
 	s.nships = w->n;
-	eval(w, w->t, N_VGetArrayPointer(w->y), NULL, &s);
-	s.clearance = w->n > 1 ? clearance_at(w, N_VGetArrayPointer(w->y), &s.near) : AB_NAN;
+	eval(w, t, y, NULL, &s, rec->lean);
+	s.clearance = w->n > 1 ? clearance_at(w, y, &s.near) : AB_NAN;
 	rec->sample(rec->ctx, &s);
+}
+
+static void record(world *w, const struct world_recorder *rec)
+{
+	record_at(w, rec, w->t, N_VGetArrayPointer(w->y));
+}
+
+/* The samples on the grid after the time reached and before t (at t too when `at`), each
+ * interpolated within CVODES's last step (CVodeGetDky of order 0: the step's own
+ * polynomial, so a sample costs no step). */
+static ab_status record_until(world *w, const struct world_recorder *rec, double t, int at, ab_error *err)
+{
+	for (;;) {
+		double tk = (double)w->k_next * w->cfg.dt_out;
+		if (!(tk < t || (at && tk == t)))
+			return AB_OK;
+		if (tk == w->t) {
+			record_at(w, rec, tk, N_VGetArrayPointer(w->y));
+		} else if (tk == w->t_ret) {
+			record_at(w, rec, tk, N_VGetArrayPointer(w->yret));
+		} else if (rec && rec->sample) {
+			int f = CVodeGetDky(w->cv, tk, 0, w->yk);
+			if (f < 0)
+				return cv_fail(w, err, "interpolation of a sample", f);
+			record_at(w, rec, tk, N_VGetArrayPointer(w->yk));
+		}
+		w->k_next++;
+		w->nsteps_gap = 0;
+	}
 }
 
 /* The first piece of a run: the starting sample, the failures already due, the
@@ -730,13 +778,22 @@ static ab_status first_piece(world *w, const struct world_recorder *rec, ab_erro
 	return AB_OK;
 }
 
-/* One call of CVODES towards tout, and what it stopped for. */
-static ab_status step_to(world *w, double tout, const struct world_recorder *rec, ab_error *err)
+/* Takes CVODES's held return at t_ret in: the time reached becomes t_ret, its events are
+ * handled (and CVODES restarted when they change the right-hand side), then the sample
+ * due there. */
+static ab_status reach_return(world *w, const struct world_recorder *rec, ab_error *err)
 {
-	int f = CVode(w->cv, tout, w->y, &w->t, CV_NORMAL);
-	if (f == CV_ROOT_RETURN) {
+	ab_status s = record_until(w, rec, w->t_ret, 0, err);
+	if (s)
+		return s;
+	w->t = w->t_ret;
+	N_VScale(1.0, w->yret, w->y);
+	int ret = w->ret;
+	w->t_ret = AB_NAN;
+	if (ret == CV_ROOT_RETURN) {
 		if (handle_roots(w, rec) | begin_due(w, rec)) { /* a failure may make a reaction due at once */
-			if ((f = CVodeReInit(w->cv, w->t, w->y)) < 0)
+			int f = CVodeReInit(w->cv, w->t, w->y);
+			if (f < 0)
 				return cv_fail(w, err, "restart after an event", f);
 			sync_saturations(w, rec);
 		}
@@ -744,30 +801,63 @@ static ab_status step_to(world *w, double tout, const struct world_recorder *rec
 			record(w, rec);
 			return AB_CONTACT;
 		}
-		return AB_OK;
 	}
-	if (f < 0) {
-		CVodeGetCurrentTime(w->cv, &w->t);
+	return record_until(w, rec, w->t, 1, err);
+}
+
+/* One step of CVODES (or up to the next root in it), held until the world reaches it. */
+static ab_status step_one(world *w, ab_error *err)
+{
+	/* tout only sizes the first step after a (re)start (CVODES's initial step estimate takes
+	 * the distance to tout): the next sample's, as the sampling grid suggests */
+	double tret = w->t, tout = fmin((double)w->k_next * w->cfg.dt_out, w->cfg.t_end);
+	int f = CVode(w->cv, tout > w->t ? tout : w->cfg.t_end, w->yret, &tret, CV_ONE_STEP);
+	if (f < 0) { /* CVODES returns its last good step's state: the world keeps it */
+		w->t = tret;
+		N_VScale(1.0, w->yret, w->y);
 		return cv_fail(w, err, "integration", f);
 	}
+	/* CVODES's own limit counts steps within one call; here a call is one step, so the
+	 * steps since the last sample are counted against the same limit (a right-hand side
+	 * that fails past some time makes ever shorter steps towards it) */
+	if (++w->nsteps_gap > WORLD_MAX_STEPS) {
+		w->t = tret;
+		N_VScale(1.0, w->yret, w->y);
+		return ab_fail(err, AB_ENUM,
+		               "CVODES integration failed at t = %.6g s: CV_TOO_MUCH_WORK (%d steps without reaching the next "
+		               "sample at t = %.6g s)",
+		               tret, WORLD_MAX_STEPS, (double)w->k_next * w->cfg.dt_out);
+	}
+	w->t_ret = tret;
+	w->ret = f;
 	return AB_OK;
 }
 
+/* The world goes on step by step; a step that ends past t_stop is held there: the state
+ * at t_stop is the step's interpolant, and CVODES goes on from its own step's end when
+ * the world advances again, so that where a run stops (a snapshot's time) never changes
+ * its trajectory. */
 ab_status world_advance(world *w, double t_stop, const struct world_recorder *rec, ab_error *err)
 {
 	if (w->done)
 		return ab_fail(err, AB_EUSAGE, "the run has ended at t = %.6g s; create another world", w->t);
 	ab_status s = w->started ? AB_OK : first_piece(w, rec, err);
-	double t_end = fmin(t_stop, w->cfg.t_end), dt = w->cfg.dt_out;
+	double t_end = fmin(t_stop, w->cfg.t_end);
 	while (s == AB_OK && w->t < t_end) {
-		double t_sample = (double)w->k_next * dt;
-		double tout = fmin(t_sample, t_end);
-		while (s == AB_OK && w->t < tout)
-			s = step_to(w, tout, rec, err);
-		if (s == AB_OK && w->t >= t_sample) {
-			record(w, rec);
-			w->k_next++;
+		if (isnan(w->t_ret))
+			s = step_one(w, err);
+		if (s != AB_OK)
+			break;
+		if (w->t_ret <= t_end) {
+			s = reach_return(w, rec, err);
+			continue;
 		}
+		s = record_until(w, rec, t_end, 1, err);
+		int f = s ? 0 : CVodeGetDky(w->cv, t_end, 0, w->y);
+		if (f < 0)
+			s = cv_fail(w, err, "interpolation at the stop", f);
+		if (s == AB_OK)
+			w->t = t_end;
 	}
 	if (s != AB_OK || w->t >= w->cfg.t_end)
 		w->done = 1; /* at the end, at contact, or failed */
@@ -846,6 +936,7 @@ ab_status world_restore(world *w, const struct world_snapshot *snap, ab_error *e
 	}
 	/* the next sample on the grid of the run the snapshot came from */
 	w->k_next = (long)floor(snap->t / w->cfg.dt_out) + 1;
+	w->t_ret = AB_NAN;
 	int f = CVodeReInit(w->cv, w->t, w->y);
 	return f < 0 ? cv_fail(w, err, "restart from a snapshot", f) : AB_OK;
 }
@@ -886,6 +977,10 @@ void world_destroy(world *w)
 		N_VDestroy(w->y);
 	if (w->atol)
 		N_VDestroy(w->atol);
+	if (w->yret)
+		N_VDestroy(w->yret);
+	if (w->yk)
+		N_VDestroy(w->yk);
 	if (w->sun)
 		SUNContext_Free(&w->sun);
 	nt_table_destroy(w->own_table);

@@ -84,6 +84,8 @@ struct world_recorder {
 	void *ctx;
 	void (*sample)(void *ctx, const struct world_sample *s);
 	void (*event)(void *ctx, const struct world_event *e);
+	int lean;                     /* 1: the samples need no hull forces (world_sample.s[].f stays zero,
+	                                 and a sample costs less): what metrics need */
 };
 
 /* The whole state of a world at a time: the ships' and the laws' continuous states, the

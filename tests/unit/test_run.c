@@ -301,7 +301,7 @@ static void test_with_and_without_reactions(void **state)
 	struct scenario *sc = load("scenarios/library/unrep-rudder-failure.yaml", sets, 1);
 	trace *tr = trace_create(), *alone = trace_create();
 	struct taps tp = {0, 0};
-	struct world_recorder tap = {&tp, tap_sample, tap_event};
+	struct world_recorder tap = {&tp, tap_sample, tap_event, 0};
 	struct run_hooks hooks = {&tap, NULL, NULL, alone};
 	struct run_result r;
 	ab_error e;
