@@ -281,9 +281,11 @@ static ab_status cv_fail(world *w, ab_error *err, const char *what, int flag)
 static void set_tolerances(world *w)
 {
 	double *a = N_VGetArrayPointer(w->atol);
-	/* absolute tolerances by component: a millimetre in position, 1e-8 of a knot-size
-	 * speed, 1e-10 rad in angles (docs/theory/integration.md) */
-	static const double per[SHIP_NX] = {1e-8, 1e-8, 1e-10, 1e-10, 1e-10, 1e-5, 1e-5, 1e-10, 1e-10, 1e-8};
+	/* absolute tolerances by component: 1e-5 m in position, 1e-8 m/s in speed, 1e-8 rad
+	 * and rad/s in angles and rates (a heading error of 1e-8 rad moves a bow 100 m from
+	 * midship by 1e-6 m: a tenth of the position's), 1e-8 rev/s in the shaft
+	 * (docs/theory/integration.md §2) */
+	static const double per[SHIP_NX] = {1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-5, 1e-5, 1e-8, 1e-8, 1e-8};
 	for (int i = 0; i < w->n; i++)
 		memcpy(a + i * SHIP_NX, per, sizeof per);
 	for (int k = w->n * SHIP_NX; k < w->nx; k++)
