@@ -24,6 +24,28 @@ static ab_status field(struct scenario *sc, const char *path, const schema_field
 	return AB_OK;
 }
 
+/* AB_EINPUT when path is the x, y (or the heading it takes) of a ship placed from the
+ * other one: those are derived, and a study varies what they come from. */
+static ab_status placed(const struct scenario *sc, const char *path, ab_error *err)
+{
+	for (size_t i = 0; i < sc->nships; i++) {
+		const struct scenario_ship *e = &sc->ships[i];
+		if (!e->init.relative_to[0])
+			continue;
+		static const char *const derived[] = {"x", "y", "heading"};
+		for (int k = 0; k < 3; k++) {
+			char p[SCHEMA_KEYLEN + 32];
+			snprintf(p, sizeof p, "ships.%s.initial.%s", e->id, derived[k]);
+			if ((k < 2 || e->init.same_heading) && !strcmp(path, p))
+				return ab_fail(err, AB_EINPUT,
+				               "%s: ship %s is placed relative to %s; vary initial.clearance, initial.separation or "
+				               "initial.stagger instead",
+				               path, e->id, e->init.relative_to);
+		}
+	}
+	return AB_OK;
+}
+
 ab_status design_get(const struct scenario *sc, const char *path, double *v, units_dim *dim, ab_error *err)
 {
 	const schema_field *f = NULL;
@@ -55,6 +77,9 @@ ab_status design_init(struct design *d, const struct scenario *sc, const struct 
 				err->status = AB_EINPUT;
 			return AB_EINPUT;
 		}
+		ab_status sp = placed(sc, v[i].path, err);
+		if (sp)
+			return sp;
 		ab_strlcpy(d->path[i], v[i].path, sizeof d->path[i]);
 		d->lo[i] = fmin(v[i].lo, v[i].hi);
 		d->hi[i] = fmax(v[i].lo, v[i].hi);
@@ -88,6 +113,7 @@ ab_status design_apply(const struct design *d, const double *x, struct scenario 
 			               design_format(d, i, x[i], buf, sizeof buf));
 		*p = x[i];
 	}
+	scenario_place(sc); /* a ship placed from the other follows it */
 	return AB_OK;
 }
 

@@ -31,16 +31,73 @@ static const ynode *at(const ynode *n, const char *path)
 	return k ? k : n;
 }
 
+static const char *const side_names[] = {"port", "starboard", NULL};
+
+static ab_status check_initial(void *obj, const ynode *node, const char *path, ab_error *err);
+
 #define IN struct scenario_initial
 static const schema_field initial_fields[] = {
-	SF_QTY(IN, "x", x, 0, UNITS_D_LENGTH, 0.0, "earth x of the reference point (midship)"),
-	SF_QTY(IN, "y", y, 0, UNITS_D_LENGTH, 0.0, "earth y, + to port of the x axis"),
+	SF_QTY(IN, "x", x, 0, UNITS_D_LENGTH, 0.0, "earth x of the reference point (midship); north for compass courses"),
+	SF_QTY(IN, "y", y, 0, UNITS_D_LENGTH, 0.0, "earth y, + to port of the x axis (west)"),
 	SF_QTYR(IN, "heading", heading, 0, UNITS_D_ANGLE, 0.0, -360 * DEG, 360 * DEG, "heading, ccw from earth x"),
+	SF_QTYR(IN, "course", course, SF_NAN_DEFAULT, UNITS_D_ANGLE, 0, 0.0, 360 * DEG,
+	        "compass course instead of heading: clockwise from north, the earth x axis (course 090 deg is heading "
+	        "-90 deg)"),
 	SF_QTYR(IN, "speed", speed, SF_REQUIRED, UNITS_D_SPEED, 0, 0.0, 30.0, "steady forward speed at t = 0"),
+	SF_STR(IN, "relative_to", relative_to, 0, "",
+	       "the other ship's name: place this one from it by clearance (or separation), side and stagger "
+	       "instead of x, y"),
+	SF_QTY(IN, "clearance", clearance, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "relative_to: hull to hull laterally, beam edge to beam edge, square to the other's heading"),
+	SF_QTY(IN, "separation", separation, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "relative_to: centreline to centreline laterally (instead of clearance)"),
+	SF_ENUM(IN, "side", side, side_names, SCENARIO_PORT, "relative_to: on the other ship's `port` or `starboard` side"),
+	SF_QTY(IN, "stagger", stagger, 0, UNITS_D_LENGTH, 0.0,
+	       "relative_to: midship ahead (+) or astern (-) of the other's midship, along its heading"),
 };
 #undef IN
-static const schema initial_schema = SCHEMA_DEF("initial", initial_fields, NULL,
-	"Where and how fast a ship starts (steady, straight).");
+static const schema initial_schema = SCHEMA_DEF("initial", initial_fields, check_initial,
+	"Where and how fast a ship starts (steady, straight): by earth x, y and heading (or compass course), or by "
+	"relation to the other ship.");
+
+/* The keys of one way of placing a ship, and its course or heading. */
+static ab_status check_initial(void *obj, const ynode *node, const char *path, ab_error *err)
+{
+	struct scenario_initial *in = obj;
+	if (!node)
+		return AB_OK;
+	const ynode *heading = ytree_get(node, "heading"), *course = ytree_get(node, "course");
+	if (heading && course)
+		return schema_fail(err, course, path, "course", "give a heading or a compass course, not both");
+	if (course) /* x north, y west: clockwise from north is minus ccw from x */
+		in->heading = remainder(-in->course, 2.0 * AB_PI);
+	static const char *const rel[] = {"clearance", "separation", "side", "stagger"};
+	if (!in->relative_to[0]) {
+		for (size_t k = 0; k < sizeof rel / sizeof rel[0]; k++)
+			if (ytree_get(node, rel[k]))
+				return schema_fail(err, ytree_get(node, rel[k]), path, rel[k],
+				                   "`%s` places a ship from the other one: give `relative_to: NAME` too", rel[k]);
+		return AB_OK;
+	}
+	static const char *const abs_keys[] = {"x", "y"};
+	for (size_t k = 0; k < 2; k++)
+		if (ytree_get(node, abs_keys[k]))
+			return schema_fail(err, ytree_get(node, abs_keys[k]), path, abs_keys[k],
+			                   "this ship is placed relative to %s: give clearance (or separation), side and "
+			                   "stagger, not x and y",
+			                   in->relative_to);
+	if (isnan(in->clearance) == isnan(in->separation))
+		return schema_fail(err, ytree_get(node, "separation") ? ytree_get(node, "separation") : node, path,
+		                   isnan(in->clearance) ? "clearance" : "separation",
+		                   "relative_to needs one lateral distance: clearance (hull to hull) or separation "
+		                   "(centrelines), not %s",
+		                   isnan(in->clearance) ? "neither" : "both");
+	if (!ytree_get(node, "side"))
+		return schema_fail(err, node, path, "side", "relative_to needs `side: port` or `side: starboard` (of %s)",
+		                   in->relative_to);
+	in->same_heading = !heading && !course;
+	return AB_OK;
+}
 
 static ab_status check_legs(void *obj, const ynode *node, const char *path, ab_error *err)
 {
@@ -746,6 +803,78 @@ static void validity_warnings(struct scenario *sc, const ynode *node)
 	}
 }
 
+#define WARN_HEADING (10.0 * DEG) /* [rad] heading difference where the parallel-course interaction gives the
+                                      trend only (docs/theory/interaction.md §7) */
+#define WARN_SHALLOW 3.0          /* [-] depth / draft below which water is shallow for maneuvering (SNAME's
+                                      ship-design wiki NARCIKI, "Shallow water effects") */
+
+/* Set-ups that the roles or the water contradict: an approach ship that cannot come up on
+ * its guide, an overtaking that opens, an UNREP or an interaction on crossing courses,
+ * shallow water under deep-water hull forces. The run goes on and says so. */
+static void setup_warnings(struct scenario *sc, const ynode *node)
+{
+	const ynode *ships = node ? ytree_get(node, "ships") : NULL;
+	const struct scenario_ship *deep = NULL; /* the deepest draft: the one the depth binds */
+	for (size_t i = 0; i < sc->nships; i++)
+		if (!deep || sc->ships[i].ship.p.draft > deep->ship.p.draft)
+			deep = &sc->ships[i];
+	double h = sc->env.depth, t = deep ? deep->ship.p.draft : 0.0;
+	if (deep && isfinite(h) && h < t)
+		warn(sc, at(node, "environment.depth"), "environment", "depth",
+		     "the depth %.2f m is less than %s's draft %.2f m: its keel is below the sea bed", h, deep->id, t);
+	else if (deep && isfinite(h) && h < WARN_SHALLOW * t)
+		warn(sc, at(node, "environment.depth"), "environment", "depth",
+		     "the depth %.2f m is %.2f times %s's draft: shallow water (below %.0f drafts, where turning circles "
+		     "grow by up to twice), and the hull forces are deep-water ones",
+		     h, h / t, deep->id, WARN_SHALLOW);
+	if (sc->nships == 2 && sc->inter.enabled && !sc->has_unrep) { /* an UNREP says it its own way, below */
+		const struct scenario_ship *e = &sc->ships[0], *o = &sc->ships[1];
+		double dpsi = fabs(remainder(o->init.heading - e->init.heading, 2.0 * AB_PI));
+		char prefix[SCHEMA_KEYLEN + 8];
+		snprintf(prefix, sizeof prefix, "ships.%s", e->id);
+		if (dpsi > WARN_HEADING)
+			warn(sc, at(ships ? ytree_get(ships, e->id) : NULL, "initial.heading"), prefix, "initial.heading",
+			     "%s and %s start %.0f deg apart in heading: the interaction is the parallel-course answer, which "
+			     "gives the trend only beyond %.0f deg (docs/theory/interaction.md §7)",
+			     e->id, o->id, dpsi / DEG, WARN_HEADING / DEG);
+	}
+	for (size_t i = 0; sc->nships == 2 && i < 2; i++) {
+		const struct scenario_ship *e = &sc->ships[i], *o = &sc->ships[1 - i];
+		const ynode *en = ships ? ytree_get(ships, e->id) : NULL;
+		char prefix[SCHEMA_KEYLEN + 8];
+		snprintf(prefix, sizeof prefix, "ships.%s", e->id);
+		/* e's place and its speed along o's heading */
+		double c = cos(o->init.heading), s = sin(o->init.heading);
+		double along = (e->init.x - o->init.x) * c + (e->init.y - o->init.y) * s;
+		double closing = e->init.speed * cos(e->init.heading - o->init.heading) - o->init.speed;
+		double dpsi = fabs(remainder(o->init.heading - e->init.heading, 2.0 * AB_PI));
+		if (e->role == ROLE_APPROACH && o->role == ROLE_GUIDE) {
+			if (along < 0.0 && closing <= 0.0)
+				warn(sc, at(en, "initial.speed"), prefix, "initial.speed",
+				     "the approach ship %s (%.1f kn) starts astern of its guide %s (%.1f kn) and does not gain on "
+				     "it: it never comes alongside, and the run has no station keeping",
+				     e->id, e->init.speed / AB_KNOT, o->id, o->init.speed / AB_KNOT);
+			if (dpsi > WARN_HEADING)
+				warn(sc, at(en, "initial.heading"), prefix, "initial.heading",
+				     "the approach ship %s heads %.0f deg off its guide %s: a replenishment is run on parallel "
+				     "courses, the guide's course",
+				     e->id, dpsi / DEG, o->id);
+		}
+		if (e->role == ROLE_OVERTAKING && o->role == ROLE_OVERTAKEN) {
+			if (along < 0.0 && closing <= 0.0)
+				warn(sc, at(en, "initial.speed"), prefix, "initial.speed",
+				     "the overtaking ship %s (%.1f kn) starts astern of %s (%.1f kn) and does not gain on it: the "
+				     "ships open, and there is no overtaking",
+				     e->id, e->init.speed / AB_KNOT, o->id, o->init.speed / AB_KNOT);
+			else if (along > 0.0 && closing >= 0.0)
+				warn(sc, at(en, "initial.x"), prefix, "initial.x",
+				     "the overtaking ship %s starts ahead of %s and draws away: the ships open, and there is no "
+				     "overtaking",
+				     e->id, o->id);
+		}
+	}
+}
+
 /* What ship e's law needs (a second ship, the unrep: block, the approach role) and its
  * own cross-setting rules, with the position of the key at fault. */
 static ab_status check_law(const struct scenario *sc, const struct scenario_ship *e, const ynode *node, ab_error *err)
@@ -834,10 +963,58 @@ static ab_status check_study_refs(struct scenario *sc, const ynode *node, ab_err
 	return s;
 }
 
+void scenario_place(struct scenario *sc)
+{
+	for (size_t i = 0; i < sc->nships; i++) {
+		struct scenario_initial *in = &sc->ships[i].init;
+		const struct scenario_ship *o = in->relative_to[0] ? scenario_ship_by_id(sc, in->relative_to) : NULL;
+		if (!o || o == &sc->ships[i] || o->init.relative_to[0])
+			continue; /* refused by the loader */
+		double psi = o->init.heading, c = cos(psi), s = sin(psi);
+		double eta = isnan(in->separation) ? in->clearance + 0.5 * (sc->ships[i].ship.p.beam + o->ship.p.beam)
+		                                   : in->separation;
+		double lat = in->side == SCENARIO_PORT ? eta : -eta; /* port: + to the other's left */
+		in->x = o->init.x + in->stagger * c - lat * s;
+		in->y = o->init.y + in->stagger * s + lat * c;
+		if (in->same_heading)
+			in->heading = psi;
+	}
+}
+
+/* A ship placed from another names one that is there, not itself, and placed by x, y. */
+static ab_status check_placement(struct scenario *sc, const ynode *node, ab_error *err)
+{
+	const ynode *ships = node ? ytree_get(node, "ships") : NULL;
+	for (size_t i = 0; i < sc->nships; i++) {
+		const struct scenario_ship *e = &sc->ships[i];
+		if (!e->init.relative_to[0])
+			continue;
+		char prefix[SCHEMA_KEYLEN + 16];
+		snprintf(prefix, sizeof prefix, "ships.%s.initial", e->id);
+		const ynode *en = ships ? ytree_get(ships, e->id) : NULL, *in = en ? ytree_get(en, "initial") : NULL;
+		const ynode *at_rel = in ? ytree_get(in, "relative_to") : node;
+		const struct scenario_ship *o = scenario_ship_by_id(sc, e->init.relative_to);
+		if (!o)
+			return schema_fail(err, at_rel, prefix, "relative_to", "no ship `%s` to place %s from", e->init.relative_to,
+			                   e->id);
+		if (o == e)
+			return schema_fail(err, at_rel, prefix, "relative_to", "a ship is placed from the other one, not itself");
+		if (o->init.relative_to[0])
+			return schema_fail(err, at_rel, prefix, "relative_to",
+			                   "%s is placed relative to %s in turn: place one of the two by x and y", o->id,
+			                   o->init.relative_to);
+	}
+	return AB_OK;
+}
+
 static ab_status check_scenario(void *obj, const ynode *node, const char *path, ab_error *err)
 {
 	struct scenario *sc = obj;
 	(void)path;
+	ab_status ps = check_placement(sc, node, err);
+	if (ps)
+		return ps;
+	scenario_place(sc);
 	const ynode *un = node ? ytree_get(node, "unrep") : NULL;
 	sc->has_unrep = un != NULL;
 	int napproach = 0, nguide = 0;
@@ -867,6 +1044,7 @@ static ab_status check_scenario(void *obj, const ynode *node, const char *path, 
 	}
 	sc->nwarnings = 0;
 	validity_warnings(sc, node);
+	setup_warnings(sc, node);
 	return check_study_refs(sc, node, err);
 }
 

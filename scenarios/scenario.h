@@ -20,12 +20,24 @@
 
 enum scenario_role { ROLE_FREE = 0, ROLE_OVERTAKING, ROLE_OVERTAKEN, ROLE_APPROACH, ROLE_GUIDE };
 
-/* Where a ship starts, in earth axes (x east-ish, y to port of x, heading ccw from x). */
+enum scenario_side { SCENARIO_PORT = 0, SCENARIO_STARBOARD = 1 };
+
+/* Where a ship starts, in earth axes (x north when compass courses are used, y to port
+ * of x, i.e. west; heading ccw from x), or by relation to the other ship as a bridge team
+ * gives it (docs/scenarios.md, "Placing the ships"): then x, y (and the heading, unless
+ * given) are derived by scenario_place. */
 struct scenario_initial {
 	double x;        /* [m] earth */
 	double y;        /* [m] earth */
 	double heading;  /* [rad] ccw from the earth x axis */
 	double speed;    /* [m/s] steady forward speed at t = 0 */
+	double course;   /* [rad] compass course, clockwise from north (the earth x axis); NaN: heading given */
+	char relative_to[SCHEMA_KEYLEN]; /* the other ship's name; "": placed by x, y */
+	double clearance;  /* [m] hull to hull laterally, square to the other's heading; NaN: separation given */
+	double separation; /* [m] centreline to centreline laterally; NaN: clearance given */
+	int side;          /* enum scenario_side: on which side of the other ship */
+	double stagger;    /* [m] midship ahead (+) or astern (-) of the other's midship, along its heading */
+	int same_heading;  /* [-] 1: the heading is the other ship's (none given) */
 };
 
 struct scenario_ship {
@@ -204,6 +216,13 @@ struct scenario {
 };
 
 enum scenario_file_kind { SCENARIO_FILE_SHIP = 0, SCENARIO_FILE_SCENARIO = 1 };
+
+/* Derives the starts of the ships placed by relation to the other (their x, y and, when
+ * they give none, heading) from the other's start and both beams: a lateral offset of
+ * separation, or clearance + (B1 + B2)/2, to the side given, and the stagger along the
+ * other's heading. Called by the loader and after a study changes a field (design_apply);
+ * pure. */
+void scenario_place(struct scenario *sc);
 
 /* Loads a scenario, applying the --set overrides to the file's tree first. */
 AB_NODISCARD ab_status scenario_load(const char *path, const struct shipfile_set *sets, size_t nsets,

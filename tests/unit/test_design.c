@@ -133,6 +133,23 @@ static void test_init_refused(void **state)
 	v[1] = var("ships.B.initial.z", "1 m", "2 m", NULL);
 	struct design d;
 	assert_int_equal(design_init(&d, sc, v, 2, NULL), AB_EINPUT);
+	/* B placed from A (initial.relative_to): its x and y are derived, and refused as
+	 * variables; its clearance is one, and B follows it when applied */
+	struct scenario_initial *b = &sc->ships[1].init;
+	ab_strlcpy(b->relative_to, "A", sizeof b->relative_to);
+	b->clearance = 30.0;
+	b->separation = AB_NAN;
+	b->side = SCENARIO_STARBOARD;
+	b->stagger = 0.0;
+	v[0] = var("ships.B.initial.y", "-40 m", "-200 m", NULL);
+	init_refused(sc, v, 1, (const char *const[]){"ships.B.initial.y", "placed relative to A", "initial.clearance"}, 3);
+	v[0] = var("ships.B.initial.clearance", "20 m", "100 m", NULL);
+	init_ok(&d, sc, v, 1);
+	double x = 50.0;
+	assert_int_equal(design_apply(&d, &x, sc, NULL), AB_OK);
+	/* starboard of A on A's heading 0: y = A's y - (50 m + the two half beams) */
+	tu_assert_near(b->y, sc->ships[0].init.y - 50.0 - 0.5 * (sc->ships[0].ship.p.beam + sc->ships[1].ship.p.beam),
+	               1e-9);
 	free(sc);
 }
 

@@ -184,6 +184,27 @@ static const struct hostile cases[] = {
 	{"a negative wave height", NULL, NULL, NULL,
 	 "environment: {waves: {amplitude: 1 m, length: 100 m, heading: 180 deg}}\nplan: {wave_heights: [-1 m, 2 m]}\n",
 	 AB_EINPUT, 10, 23, "plan.wave_heights", "0 m (calm water) or more"},
+	{"a clearance without relative_to", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "x: 0 m, y: 0 m, speed: 10 kn, clearance: 40 m", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n", AB_EINPUT, 7,
+	 0, "ships.A.initial.clearance", "give `relative_to: NAME` too"},
+	{"a ship placed from itself", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "relative_to: A, clearance: 40 m, side: port, speed: 10 kn", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n",
+	 AB_EINPUT, 7, 0, "ships.A.initial.relative_to", "not itself"},
+	{"a ship placed from nobody", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "relative_to: C, clearance: 40 m, side: port, speed: 10 kn", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n",
+	 AB_EINPUT, 7, 0, "ships.A.initial.relative_to", "no ship `C`"},
+	{"two ships placed from each other", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "relative_to: B, clearance: 40 m, side: port, speed: 10 kn",
+	 "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {relative_to: A, clearance: 40 m, side: port, speed: 10 kn}\n", AB_EINPUT, 7, 0, "ships.A.initial.relative_to", "B is placed relative to A in turn"},
+	{"x beside relative_to", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "relative_to: B, x: 5 m, clearance: 40 m, side: port, speed: 10 kn", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n",
+	 AB_EINPUT, 7, 0, "ships.A.initial.x", "not x and y"},
+	{"relative_to without a distance", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "relative_to: B, side: port, speed: 10 kn", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n", AB_EINPUT, 7, 0,
+	 "ships.A.initial.clearance", "not neither"},
+	{"relative_to with both distances", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn",
+	 "relative_to: B, clearance: 40 m, separation: 60 m, side: port, speed: 10 kn", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n", AB_EINPUT, 7, 0,
+	 "ships.A.initial.separation", "not both"},
+	{"relative_to without a side", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "relative_to: B, clearance: 40 m, speed: 10 kn", "  B:\n    ship: @SHIP@\n    model: slender_body\n    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n", AB_EINPUT, 7, 0,
+	 "ships.A.initial.side", "side: starboard"},
+	{"a heading and a course", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "x: 0 m, y: 0 m, heading: 0 deg, course: 090 deg, speed: 10 kn", "",
+	 AB_EINPUT, 7, 0, "ships.A.initial.course", "not both"},
+	{"a course past 360 deg", NULL, "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn", "x: 0 m, y: 0 m, course: 400 deg, speed: 10 kn", "", AB_EINPUT, 7, 0,
+	 "ships.A.initial.course", "must be between"},
 };
 
 static void test_hostile_inputs(void **state)
@@ -398,10 +419,110 @@ static void test_validity_warnings(void **state)
 	sc = load(text, NULL, 0, &e);
 	if (!sc)
 		fail_msg("%s", e.msg);
-	assert_int_equal(sc->nwarnings, 1);
+	assert_int_equal(sc->nwarnings, 2);
 	assert_non_null(strstr(sc->warnings[0].msg, "depth Froude number 0.73"));
+	assert_non_null(strstr(sc->warnings[1].msg, "less than A's draft 8.23 m: its keel is below the sea bed"));
 	free(sc);
 	free(text);
+}
+
+/* Ships placed as a bridge team gives it, against hand-computed positions: B on course 090
+ * (east, heading -90 deg: x is north, y west) at the origin; A 45 m hull to hull on B's
+ * starboard side (south, -x) and 370 m astern (west, +y), on B's heading. The MARINER's
+ * beam is 23.17 m, so the centrelines are 45 + 23.17 = 68.17 m apart. A study's change of
+ * the clearance moves A with it (scenario_place), and A's derived y is not a field to vary. */
+static void test_placement(void **state)
+{
+	(void)state;
+	const char *ship = tu_src("scenarios/ships/mariner.yaml");
+	ab_error e;
+	char *raw = edit("x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn",
+	                 "relative_to: B, clearance: 45 m, side: starboard, stagger: -370 m, speed: 10 kn");
+	char *text = expand(raw, ship,
+	                    "  B:\n    ship: @SHIP@\n    model: slender_body\n"
+	                    "    initial: {x: 0 m, y: 0 m, course: 090 deg, speed: 10 kn}\n");
+	struct scenario *sc = load(text, NULL, 0, &e);
+	if (!sc)
+		fail_msg("%s", e.msg);
+	const struct scenario_initial *a = &sc->ships[0].init, *b = &sc->ships[1].init;
+	tu_assert_near(b->heading, -0.5 * AB_PI, 1e-15);
+	tu_assert_near(a->x, -68.17, 1e-9); /* 1e-9 m: round-off of the sums above */
+	tu_assert_near(a->y, 370.0, 1e-9);
+	tu_assert_near(a->heading, b->heading, 0.0);
+	assert_int_equal(sc->nwarnings, 0);
+	/* by separation, to port, ahead: 60 m centreline to centreline north of B, 100 m east */
+	char *raw2 = edit("x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn",
+	                  "relative_to: B, separation: 60 m, side: port, stagger: 100 m, speed: 10 kn");
+	char *text2 = expand(raw2, ship,
+	                     "  B:\n    ship: @SHIP@\n    model: slender_body\n"
+	                     "    initial: {x: 0 m, y: 0 m, course: 090 deg, speed: 10 kn}\n");
+	struct scenario *s2 = load(text2, NULL, 0, &e);
+	if (!s2)
+		fail_msg("%s", e.msg);
+	tu_assert_near(s2->ships[0].init.x, 60.0, 1e-9);
+	tu_assert_near(s2->ships[0].init.y, -100.0, 1e-9);
+	free(s2);
+	free(text2);
+	free(raw2);
+	/* a --set of a derived coordinate is refused at the loader */
+	struct shipfile_set y[] = {{"ships.A.initial.y", "5 m"}};
+	assert_null(load(text, y, 1, &e));
+	assert_string_equal(e.field, "ships.A.initial.y");
+	/* the clearance changed as a study changes it: the place follows */
+	sc->ships[0].init.clearance = 55.0;
+	scenario_place(sc);
+	tu_assert_near(sc->ships[0].init.x, -78.17, 1e-9);
+	free(sc);
+	free(text);
+	free(raw);
+}
+
+/* Set-ups the roles or the water contradict are named (and still load). */
+static void test_setup_warnings(void **state)
+{
+	(void)state;
+	const char *ship = tu_src("scenarios/ships/mariner.yaml");
+	ab_error e;
+	/* an approach ship slower than its guide, astern of it, and on a crossing course */
+	char *raw = edit("initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn}\n    controller: {type: pd, kp: 1, kd: 10 s}",
+	                 "role: approach\n    initial: {x: -500 m, y: 0 m, heading: 40 deg, speed: 8 kn}\n"
+	                 "    controller: {type: unrep}");
+	char *text = expand(raw, ship,
+	                    "  B:\n    ship: @SHIP@\n    model: slender_body\n    role: guide\n"
+	                    "    initial: {x: 0 m, y: 63.14 m, heading: 0 deg, speed: 10 kn}\n"
+	                    "unrep: {clearance: 40 m}\nenvironment: {depth: 20 m}\n");
+	struct scenario *sc = load(text, NULL, 0, &e);
+	if (!sc)
+		fail_msg("%s", e.msg);
+	char all[4096] = "";
+	for (int i = 0; i < sc->nwarnings; i++) {
+		strcat(all, sc->warnings[i].field);
+		strcat(all, ": ");
+		strcat(all, sc->warnings[i].msg);
+		strcat(all, "\n");
+	}
+	assert_int_equal(sc->nwarnings, 3);
+	/* 20 m over the MARINER's 8.23 m draft is 2.43 drafts */
+	assert_non_null(strstr(all, "environment.depth: the depth 20.00 m is 2.43 times A's draft"));
+	assert_non_null(strstr(all, "ships.A.initial.speed: the approach ship A (8.0 kn) starts astern"));
+	assert_non_null(strstr(all, "ships.A.initial.heading: the approach ship A heads 40 deg off its guide B"));
+	free(sc);
+	free(text);
+	free(raw);
+	/* an overtaking that opens: the overtaking ship astern and slower */
+	raw = edit("initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn}",
+	           "role: overtaking\n    initial: {x: -500 m, y: 0 m, heading: 0 deg, speed: 8 kn}");
+	text = expand(raw, ship,
+	              "  B:\n    ship: @SHIP@\n    model: slender_body\n    role: overtaken\n"
+	              "    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n");
+	sc = load(text, NULL, 0, &e);
+	if (!sc)
+		fail_msg("%s", e.msg);
+	assert_int_equal(sc->nwarnings, 1);
+	assert_non_null(strstr(sc->warnings[0].msg, "the ships open, and there is no overtaking"));
+	free(sc);
+	free(text);
+	free(raw);
 }
 
 /* Failures, a list of reactions and the safety limits, by their paths. */
@@ -486,6 +607,8 @@ int main(void)
 		cmocka_unit_test(test_wave_length),
 		cmocka_unit_test(test_bare_zero),
 		cmocka_unit_test(test_validity_warnings),
+		cmocka_unit_test(test_placement),
+		cmocka_unit_test(test_setup_warnings),
 		cmocka_unit_test(test_failures_and_safety),
 		cmocka_unit_test(test_library_loads),
 	};
