@@ -426,6 +426,17 @@ static void test_validity_warnings(void **state)
 	free(text);
 }
 
+/* base with its A edited (from -> to) and the lines of a ship B (B's ship file @SHIP@)
+ * added, loaded; NULL with e filled when refused. */
+static struct scenario *load_pair(const char *from, const char *to, const char *b_lines, ab_error *e)
+{
+	char *raw = edit(from, to), *text = expand(raw, tu_src("scenarios/ships/mariner.yaml"), b_lines);
+	struct scenario *sc = load(text, NULL, 0, e);
+	free(text);
+	free(raw);
+	return sc;
+}
+
 /* Ships placed as a bridge team gives it, against hand-computed positions: B on course 090
  * (east, heading -90 deg: x is north, y west) at the origin; A 45 m hull to hull on B's
  * starboard side (south, -x) and 370 m astern (west, +y), on B's heading. The MARINER's
@@ -434,45 +445,38 @@ static void test_validity_warnings(void **state)
 static void test_placement(void **state)
 {
 	(void)state;
-	const char *ship = tu_src("scenarios/ships/mariner.yaml");
 	ab_error e;
-	char *raw = edit("x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn",
-	                 "relative_to: B, clearance: 45 m, side: starboard, stagger: -370 m, speed: 10 kn");
-	char *text = expand(raw, ship,
-	                    "  B:\n    ship: @SHIP@\n    model: slender_body\n"
-	                    "    initial: {x: 0 m, y: 0 m, course: 090 deg, speed: 10 kn}\n");
-	struct scenario *sc = load(text, NULL, 0, &e);
+	const char *at = "x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn";
+	const char *b = "  B:\n    ship: @SHIP@\n    model: slender_body\n"
+	                "    initial: {x: 0 m, y: 0 m, course: 090 deg, speed: 10 kn}\n";
+	struct scenario *sc =
+	    load_pair(at, "relative_to: B, clearance: 45 m, side: starboard, stagger: -370 m, speed: 10 kn", b, &e);
 	if (!sc)
 		fail_msg("%s", e.msg);
-	const struct scenario_initial *a = &sc->ships[0].init, *b = &sc->ships[1].init;
-	tu_assert_near(b->heading, -0.5 * AB_PI, 1e-15);
+	const struct scenario_initial *a = &sc->ships[0].init, *bi = &sc->ships[1].init;
+	tu_assert_near(bi->heading, -0.5 * AB_PI, 1e-15);
 	tu_assert_near(a->x, -68.17, 1e-9); /* 1e-9 m: round-off of the sums above */
 	tu_assert_near(a->y, 370.0, 1e-9);
-	tu_assert_near(a->heading, b->heading, 0.0);
+	tu_assert_near(a->heading, bi->heading, 0.0);
 	assert_int_equal(sc->nwarnings, 0);
-	/* by separation, to port, ahead: 60 m centreline to centreline north of B, 100 m east */
-	char *raw2 = edit("x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn",
-	                  "relative_to: B, separation: 60 m, side: port, stagger: 100 m, speed: 10 kn");
-	char *text2 = expand(raw2, ship,
-	                     "  B:\n    ship: @SHIP@\n    model: slender_body\n"
-	                     "    initial: {x: 0 m, y: 0 m, course: 090 deg, speed: 10 kn}\n");
-	struct scenario *s2 = load(text2, NULL, 0, &e);
-	if (!s2)
-		fail_msg("%s", e.msg);
-	tu_assert_near(s2->ships[0].init.x, 60.0, 1e-9);
-	tu_assert_near(s2->ships[0].init.y, -100.0, 1e-9);
-	free(s2);
-	free(text2);
-	free(raw2);
-	/* a --set of a derived coordinate is refused at the loader */
-	struct shipfile_set y[] = {{"ships.A.initial.y", "5 m"}};
-	assert_null(load(text, y, 1, &e));
-	assert_string_equal(e.field, "ships.A.initial.y");
 	/* the clearance changed as a study changes it: the place follows */
 	sc->ships[0].init.clearance = 55.0;
 	scenario_place(sc);
 	tu_assert_near(sc->ships[0].init.x, -78.17, 1e-9);
 	free(sc);
+	/* by separation, to port, ahead: 60 m centreline to centreline north of B, 100 m east */
+	sc = load_pair(at, "relative_to: B, separation: 60 m, side: port, stagger: 100 m, speed: 10 kn", b, &e);
+	if (!sc)
+		fail_msg("%s", e.msg);
+	tu_assert_near(sc->ships[0].init.x, 60.0, 1e-9);
+	tu_assert_near(sc->ships[0].init.y, -100.0, 1e-9);
+	free(sc);
+	/* a --set of a derived coordinate is refused at the loader */
+	char *raw = edit(at, "relative_to: B, clearance: 45 m, side: starboard, speed: 10 kn");
+	char *text = expand(raw, tu_src("scenarios/ships/mariner.yaml"), b);
+	struct shipfile_set y[] = {{"ships.A.initial.y", "5 m"}};
+	assert_null(load(text, y, 1, &e));
+	assert_string_equal(e.field, "ships.A.initial.y");
 	free(text);
 	free(raw);
 }
@@ -481,17 +485,15 @@ static void test_placement(void **state)
 static void test_setup_warnings(void **state)
 {
 	(void)state;
-	const char *ship = tu_src("scenarios/ships/mariner.yaml");
 	ab_error e;
 	/* an approach ship slower than its guide, astern of it, and on a crossing course */
-	char *raw = edit("initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn}\n    controller: {type: pd, kp: 1, kd: 10 s}",
-	                 "role: approach\n    initial: {x: -500 m, y: 0 m, heading: 40 deg, speed: 8 kn}\n"
-	                 "    controller: {type: unrep}");
-	char *text = expand(raw, ship,
-	                    "  B:\n    ship: @SHIP@\n    model: slender_body\n    role: guide\n"
-	                    "    initial: {x: 0 m, y: 63.14 m, heading: 0 deg, speed: 10 kn}\n"
-	                    "unrep: {clearance: 40 m}\nenvironment: {depth: 20 m}\n");
-	struct scenario *sc = load(text, NULL, 0, &e);
+	struct scenario *sc = load_pair(
+	    "initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn}\n    controller: {type: pd, kp: 1, kd: 10 s}",
+	    "role: approach\n    initial: {x: -500 m, y: 0 m, heading: 40 deg, speed: 8 kn}\n    controller: {type: unrep}",
+	    "  B:\n    ship: @SHIP@\n    model: slender_body\n    role: guide\n"
+	    "    initial: {x: 0 m, y: 63.14 m, heading: 0 deg, speed: 10 kn}\n"
+	    "unrep: {clearance: 40 m}\nenvironment: {depth: 20 m}\n",
+	    &e);
 	if (!sc)
 		fail_msg("%s", e.msg);
 	char all[4096] = "";
@@ -507,22 +509,17 @@ static void test_setup_warnings(void **state)
 	assert_non_null(strstr(all, "ships.A.initial.speed: the approach ship A (8.0 kn) starts astern"));
 	assert_non_null(strstr(all, "ships.A.initial.heading: the approach ship A heads 40 deg off its guide B"));
 	free(sc);
-	free(text);
-	free(raw);
 	/* an overtaking that opens: the overtaking ship astern and slower */
-	raw = edit("initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn}",
-	           "role: overtaking\n    initial: {x: -500 m, y: 0 m, heading: 0 deg, speed: 8 kn}");
-	text = expand(raw, ship,
-	              "  B:\n    ship: @SHIP@\n    model: slender_body\n    role: overtaken\n"
-	              "    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n");
-	sc = load(text, NULL, 0, &e);
+	sc = load_pair("initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 10 kn}",
+	               "role: overtaking\n    initial: {x: -500 m, y: 0 m, heading: 0 deg, speed: 8 kn}",
+	               "  B:\n    ship: @SHIP@\n    model: slender_body\n    role: overtaken\n"
+	               "    initial: {x: 0 m, y: 90 m, heading: 0 deg, speed: 10 kn}\n",
+	               &e);
 	if (!sc)
 		fail_msg("%s", e.msg);
 	assert_int_equal(sc->nwarnings, 1);
 	assert_non_null(strstr(sc->warnings[0].msg, "the ships open, and there is no overtaking"));
 	free(sc);
-	free(text);
-	free(raw);
 }
 
 /* Failures, a list of reactions and the safety limits, by their paths. */
