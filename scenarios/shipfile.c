@@ -313,12 +313,34 @@ static void scale_offsets(struct ship_offsets *o, double lambda)
 
 /* ---- hull form ------------------------------------------------------------------------ */
 
-static const char *const form_names[] = {"table", "parabolic", NULL};
+static const char *const form_names[] = {"table", "parabolic", "coefficients", NULL};
+
+/* The coefficient form's keys belong to it alone, and it takes no table nor parabola keys. */
+static ab_status check_coefficients(const struct ship_hull *h, const ynode *node, const char *path, ab_error *err)
+{
+	static const char *const own[] = {"cb", "cp", "cm", "cwp", "lcb"};
+	static const char *const other[] = {"x", "area", "beam", "draft", "midship_area", "exponent"};
+	int coef = h->form.form == SHIP_FORM_COEFFICIENTS;
+	for (size_t i = 0; node && i < (coef ? sizeof other : sizeof own) / sizeof own[0]; i++) {
+		const char *k = coef ? other[i] : own[i];
+		const ynode *v = ytree_get(node, k);
+		if (v)
+			return schema_fail(err, v, path, k,
+			                   coef ? "`form: coefficients` generates the sections from cb, cp, cm, cwp and lcb: "
+			                          "it takes no `%s`"
+			                        : "`%s` is a key of `form: coefficients` (the sections from the form "
+			                          "coefficients)", k);
+	}
+	return AB_OK;
+}
 
 static ab_status check_sections(void *obj, const ynode *node, const char *path, ab_error *err)
 {
 	struct ship_hull *h = obj;
 	struct ship_sections *s = &h->sec;
+	ab_status cs = check_coefficients(h, node, path, err);
+	if (cs || h->form.form == SHIP_FORM_COEFFICIENTS)
+		return cs;
 	if (h->form.form == SHIP_FORM_PARABOLIC) {
 		if (node && (ytree_get(node, "x") || ytree_get(node, "area")))
 			return schema_fail(err, node, path, "form",
@@ -349,7 +371,7 @@ static ab_status check_sections(void *obj, const ynode *node, const char *path, 
 #define H struct ship_hull
 static const schema_field sections_fields[] = {
 	SF_ENUM(H, "form", form.form, form_names, SHIP_FORM_TABLE,
-	        "`table` (x and area) or `parabolic` (S = Sm (1 - |2x/L|^p))"),
+	        "`table` (x and area), `parabolic` (S = Sm (1 - |2x/L|^p)) or `coefficients` (from cb, cp, cm, cwp, lcb)"),
 	SF_ARR(H, "x", sec.x, sec.n, SHIPDEF_MAX_STATIONS, SF_INCREASING, UNITS_D_LENGTH,
 	       "stations, + forward of midship, stern first"),
 	SF_ARR(H, "area", sec.area, sec.narea, SHIPDEF_MAX_STATIONS, 0, UNITS_D_AREA, "submerged sectional area"),
@@ -366,6 +388,16 @@ static const schema_field sections_fields[] = {
 	SF_QTYR(H, "exponent", form.exponent, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.3, 10.0,
 	        "parabolic: exponent p (2: a parabola; default: fitted to the volume, else 2)"),
 	SF_INT(H, "stations", form.stations, 0, 41, 5, SHIPDEF_MAX_STATIONS, "parabolic: stations generated"),
+	SF_QTYR(H, "cb", form.cb, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.25, 0.95,
+	        "coefficients: block coefficient V/(L B T) (default: from the displacement; checked against it)"),
+	SF_QTYR(H, "cp", form.cp, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.4, 0.95,
+	        "coefficients: prismatic coefficient V/(Sm L) (default: Cb/Cm)"),
+	SF_QTYR(H, "cm", form.cm, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.5, 1.0,
+	        "coefficients: midship section coefficient Sm/(B T) (default: Cb/Cp)"),
+	SF_QTYR(H, "cwp", form.cwp, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.5, 0.98,
+	        "coefficients: waterplane coefficient Awp/(L B) (default: no waterline, (B/2) sqrt(S/Smax))"),
+	SF_QTY(H, "lcb", form.lcb, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0,
+	       "coefficients: x of the centre of buoyancy, + forward of midship (default: the lcg)"),
 };
 static const schema sections_schema = SCHEMA_DEF("sectional_area", sections_fields, check_sections,
 	"The submerged sectional-area curve S(x), as a table or a parametric form.");

@@ -178,6 +178,152 @@ static ab_status complete_form(struct ship_def *sd, ab_error *err)
 	return AB_OK;
 }
 
+/* ---- the coefficient form (docs/theory/hull.md §2a) ------------------------------------ */
+
+/* The half-body prismatics the form may use: exponents p = C/(1 - C) from 0.5 (a hollow,
+ * pointed end) to 10 (a nearly parallel body, as the parabolic form's exponent range) */
+#define COEF_C_MIN (1.0 / 3.0)
+#define COEF_C_MAX (10.0 / 11.0)
+
+/* Cb given beside a displacement: planners round Cb to 2 or 3 figures (0.005 of 0.5 is
+ * 1 %); 2 % apart is another displacement, draft or unit. The same for Cb against Cp Cm. */
+#define COEF_CB_TOL 0.02
+
+/* First moment of a half body S = Sm (1 - xi^p) on xi in [0, 1], over Sm:
+ * p/(2 (p + 2)) = C/(2 (2 - C)) with C = p/(p + 1) (docs/theory/hull.md eq. 2b) */
+static double half_body_moment(double c)
+{
+	return c / (2.0 * (2.0 - c));
+}
+
+/* LCB [m] of the two-part form with half-body prismatics cf (fore) and ca (aft): eq. 2b */
+static double coef_lcb(double cf, double ca, double lpp)
+{
+	return 0.5 * lpp * (half_body_moment(cf) - half_body_moment(ca)) / (cf + ca);
+}
+
+/* Cb, Cp and Cm of the form from the displacement and what the file gives of them. */
+static ab_status coef_fineness(struct ship_def *sd, double *vol, ab_error *err)
+{
+	struct ship_form_def *f = &sd->hull.form;
+	const struct ship_particulars *p = &sd->p;
+	double lbt = p->lpp * p->beam * p->draft;
+	if (isnan(*vol) && isnan(f->cb))
+		return fail_field(err, "hull.sectional_area.cb",
+		                  "the coefficient form needs a displacement or cb (got neither: %g, %g)", *vol, f->cb);
+	if (isnan(*vol))
+		*vol = f->cb * lbt;
+	double cb = *vol / lbt;
+	if (isfinite(f->cb) && fabs(f->cb / cb - 1.0) > COEF_CB_TOL)
+		return fail_field(err, "hull.sectional_area.cb",
+		                  "cb = %.4g, but the displacement over L B T gives Cb = %.4g: the displacement, a "
+		                  "main dimension or cb is wrong (more than 2 %% apart)", f->cb, cb);
+	if (isnan(f->cm) && isnan(f->cp))
+		return fail_field(err, "hull.sectional_area.cm",
+		                  "the coefficient form needs cm or cp (or both; got %g and %g)", f->cm, f->cp);
+	if (isfinite(f->cm) && isfinite(f->cp) && fabs(f->cp * f->cm / cb - 1.0) > COEF_CB_TOL)
+		return fail_field(err, "hull.sectional_area.cp",
+		                  "Cb = Cp Cm, but cp x cm = %.4g and Cb = %.4g (from the displacement and L B T): one "
+		                  "of cp, cm or the displacement is wrong", f->cp * f->cm, cb);
+	int cp_given = isfinite(f->cp);
+	if (isnan(f->cm))
+		f->cm = cb / f->cp;
+	f->cp = cb / f->cm;
+	if (f->cm > 1.0)
+		return fail_field(err, "hull.sectional_area.cp",
+		                  "Cm = Cb/Cp = %.4g is more than 1 (a midship section fuller than B x T): cp is too "
+		                  "small for Cb = %.4g", f->cm, cb);
+	if (!cp_given && f->cp > COEF_C_MAX)
+		return fail_field(err, "hull.sectional_area.cm",
+		                  "Cp = Cb/Cm = %.4g: Cb = %.4g must be less than Cm (a hull finer than its midship "
+		                  "section's prism): cm is too small, or the displacement too large", f->cp, cb);
+	f->cb = cb;
+	return AB_OK;
+}
+
+/* The fore and after bodies' prismatics that hold Cp and the LCB: cf + ca = 2 Cp, and the
+ * LCB of eq. 2b increases with cf, so bisection on cf finds it (docs/theory/hull.md §2a). */
+static ab_status coef_split(struct ship_form_def *f, double lpp, ab_error *err)
+{
+	double lo = fmax(COEF_C_MIN, 2.0 * f->cp - COEF_C_MAX), hi = fmin(COEF_C_MAX, 2.0 * f->cp - COEF_C_MIN);
+	if (!(lo <= hi))
+		return fail_field(err, "hull.sectional_area.cp",
+		                  "Cp = %.4g is outside what the form can make (%.3f to 0.909)", f->cp, COEF_C_MIN);
+	double a = coef_lcb(lo, 2.0 * f->cp - lo, lpp), b = coef_lcb(hi, 2.0 * f->cp - hi, lpp);
+	if (f->lcb < a || f->lcb > b) {
+		ab_fail(err, AB_EINPUT,
+		        "an LCB of %.4g m is out of reach with Cp = %.4g: the form's LCB lies between %.4g m and "
+		        "%.4g m (%.2f %% to %.2f %% of L)", f->lcb, f->cp, a, b, 100.0 * a / lpp, 100.0 * b / lpp);
+		ab_strlcpy(err->field, "hull.sectional_area.lcb", sizeof err->field);
+		return AB_EINPUT;
+	}
+	for (int i = 0; i < 200 && hi - lo > 1e-15; i++) {
+		double mid = 0.5 * (lo + hi);
+		if (coef_lcb(mid, 2.0 * f->cp - mid, lpp) < f->lcb)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	double cf = 0.5 * (lo + hi), ca = 2.0 * f->cp - cf;
+	f->p_fwd = cf / (1.0 - cf);
+	f->p_aft = ca / (1.0 - ca);
+	return AB_OK;
+}
+
+/* The stations of the form, S = Sm (1 - |xi|^p) with p the fore or after body's (eq. 2a),
+ * and when cwp is given the waterline b = (B/2) (1 - |xi|^q), q = Cwp/(1 - Cwp) (eq. 3a);
+ * every section must fit in the rectangle of its waterline beam and the draft. */
+static ab_status coef_stations(struct ship_def *sd, ab_error *err)
+{
+	struct ship_form_def *f = &sd->hull.form;
+	struct ship_sections *sec = &sd->hull.sec;
+	struct ship_waterline *wl = &sd->hull.wl;
+	double L = sd->p.lpp, sm = f->cm * sd->p.beam * sd->p.draft;
+	f->q_wl = isfinite(f->cwp) ? f->cwp / (1.0 - f->cwp) : AB_NAN;
+	if (isfinite(f->q_wl) && wl->n)
+		return fail_field(err, "hull.sectional_area.cwp", "give cwp or a `waterline:` table, not both (%g, %g "
+		                  "stations)", f->cwp, (double)wl->n);
+	sec->n = sec->narea = (size_t)f->stations;
+	sec->nbeam = sec->ndraft = 0;
+	if (isfinite(f->q_wl))
+		wl->n = wl->nhb = sec->n;
+	int gen_wl = isfinite(f->q_wl);
+	for (size_t i = 0; i < sec->n; i++) {
+		double xi = -1.0 + 2.0 * (double)i / (double)(sec->n - 1);
+		sec->x[i] = 0.5 * L * xi;
+		sec->area[i] = sm * (1.0 - pow(fabs(xi), xi > 0.0 ? f->p_fwd : f->p_aft));
+		if (!gen_wl)
+			continue;
+		wl->x[i] = sec->x[i];
+		wl->half_breadth[i] = 0.5 * sd->p.beam * (1.0 - pow(fabs(xi), f->q_wl));
+		if (sec->area[i] > 2.0 * wl->half_breadth[i] * sd->p.draft * (1.0 + 1e-12))
+			return fail_field(err, "hull.sectional_area.cwp",
+			                  "Cwp = %.4g is too fine for the sections: at x = %.4g m the section would be "
+			                  "fuller than its waterline beam times the draft (raise cwp, or lower cp or cm)",
+			                  f->cwp, sec->x[i]);
+	}
+	return AB_OK;
+}
+
+static ab_status complete_coefficients(struct ship_def *sd, ab_error *err)
+{
+	struct ship_form_def *f = &sd->hull.form;
+	double vol = isfinite(f->volume) ? f->volume : isfinite(f->displacement) ? f->displacement / sd->p.rho
+	                                                                          : shipdef_volume(sd);
+	ab_status s = coef_fineness(sd, &vol, err);
+	if (s)
+		return s;
+	f->volume = vol;
+	if (isnan(f->lcb))
+		f->lcb = isfinite(sd->p.lcg) ? sd->p.lcg : 0.0;
+	if (f->stations % 2 == 0)
+		return fail_field(err, "hull.sectional_area.stations",
+		                  "the coefficient form needs an odd number of stations (one at midship), got %g (%g "
+		                  "intervals)", (double)f->stations, (double)(f->stations - 1));
+	s = coef_split(f, sd->p.lpp, err);
+	return s ? s : coef_stations(sd, err);
+}
+
 static ab_status complete_hydrostatics(struct ship_def *sd, const struct hull_curve *c, const char *field,
                                       ab_error *err)
 {
@@ -239,7 +385,7 @@ ab_status shipdef_complete(struct ship_def *sd, ab_error *err)
 	ab_status s = complete_offsets(sd, &derived, err);
 	if (s)
 		return s;
-	s = complete_form(sd, err);
+	s = sd->hull.form.form == SHIP_FORM_COEFFICIENTS ? complete_coefficients(sd, err) : complete_form(sd, err);
 	if (s)
 		return s;
 	struct hull_curve c;

@@ -48,8 +48,10 @@ struct ship_sections {
 	double draft[SHIPDEF_MAX_STATIONS];  /* [m] draft of the section */
 };
 
-/* Parametric sectional-area curve, used when no table is given. */
-enum ship_form { SHIP_FORM_TABLE = 0, SHIP_FORM_PARABOLIC = 1 };
+/* Parametric sectional-area curve, used when no table is given. The coefficient form
+ * (docs/theory/hull.md §2a) generates a table of `stations` sections and a waterline from
+ * the form coefficients a planner has. */
+enum ship_form { SHIP_FORM_TABLE = 0, SHIP_FORM_PARABOLIC = 1, SHIP_FORM_COEFFICIENTS = 2 };
 struct ship_form_def {
 	int form;              /* enum ship_form */
 	double midship_area;   /* [m^2] area at midship; NaN: from displacement */
@@ -57,6 +59,13 @@ struct ship_form_def {
 	double displacement;   /* [kg] mass the curve is scaled to (volume = displacement / rho); NaN: none */
 	double exponent;       /* [-] p of S = Sm (1 - |2x/L|^p); 2 is the parabola; NaN: fitted to volume */
 	int stations;          /* [-] stations generated for tables and plots */
+	double cb;             /* [-] coefficients: block coefficient V/(L B T); NaN: from the displacement */
+	double cp;             /* [-] coefficients: prismatic coefficient V/(Sm L); NaN: Cb/Cm */
+	double cm;             /* [-] coefficients: midship coefficient Sm/(B T); NaN: Cb/Cp */
+	double cwp;            /* [-] coefficients: waterplane coefficient Awp/(L B); NaN: no waterline generated */
+	double lcb;            /* [m] coefficients: x of the centre of buoyancy, + forward of midship; NaN: the lcg */
+	double p_fwd, p_aft;   /* [-] coefficients: exponents of the fore and after bodies (output) */
+	double q_wl;           /* [-] coefficients: exponent of the waterline (output; NaN: none generated) */
 };
 
 /* Waterline outline (for clearance); half-breadths at stations, stern to bow. */

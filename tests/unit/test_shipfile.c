@@ -576,6 +576,121 @@ static void test_wigley(void **state)
 	free(sd);
 }
 
+/* A planner's ship: the particulars and the form coefficients, no sections. */
+static const char planner[] =
+	"name: planner ship\n"                                /* 1 */
+	"particulars:\n"                                      /* 2 */
+	"  lpp: 135 m\n"                                      /* 3 */
+	"  beam: 16 m\n"                                      /* 4 */
+	"  draft: 5 m\n"                                      /* 5 */
+	"  displacement: 5203 t\n"                            /* 6 */
+	"  lcg: -2 m\n"                                       /* 7 */
+	"  kg: 7.2 m\n"                                       /* 8 */
+	"  kxx: 6.1 m\n"                                      /* 9 */
+	"  kzz: 33.75 m\n"                                    /* 10 */
+	"  speed: 18 kn\n"                                    /* 11 */
+	"hull:\n"                                             /* 12 */
+	"  sectional_area:\n"                                 /* 13 */
+	"    form: coefficients\n"                            /* 14 */
+	"    cm: 0.78\n"                                      /* 15 */
+	"    cwp: 0.75\n"                                     /* 16 */
+	"    lcb: -2 m\n"                                     /* 17 */
+	"rudder:\n"                                           /* 18 */
+	"  area: 14 m^2\n"                                    /* 19 */
+	"  max_angle: 35 deg\n"                               /* 20 */
+	"propeller:\n"                                        /* 21 */
+	"  diameter: 4.2 m\n"                                 /* 22 */
+	"  max_rpm: 200 rpm\n"                                /* 23 */
+	"model: slender_body\n";                              /* 24 */
+
+/* The relative error of the sections' volume, against V = displacement/rho, of the
+ * planner ship generated on n stations; *sd is the loaded ship. */
+static double planner_volume_error(int n, struct ship_def *sd, struct shipdef_summary *sum)
+{
+	char st[64];
+	snprintf(st, sizeof st, "    form: coefficients\n    stations: %d\n", n);
+	ab_error e;
+	const char *path;
+	if (load_text(variant_of(planner, "    form: coefficients\n", st), sd, &e, &path))
+		fail_msg("%d stations: %s:%d:%d: %s", n, e.file, e.line, e.column, e.msg);
+	shipdef_summarize(sd, sum);
+	return sum->section_volume / sum->volume - 1.0;
+}
+
+/* The coefficient form honours what it was given: Cb, Cp and Cm exactly (they come from
+ * the displacement and the midship station, which is the largest, PCHIP not overshooting
+ * its data); the sections' volume, LCB and Cwp to the quadrature error of the generated
+ * stations, which the test measures by halving the spacing. */
+static void test_coefficient_form(void **state)
+{
+	(void)state;
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	struct shipdef_summary s41, s81;
+	double e41 = planner_volume_error(41, sd, &s41);
+	double cb = 5203e3 / 1025.0 / (135.0 * 16.0 * 5.0);
+	tu_assert_rel(s41.cb, cb, 1e-14);                 /* the displacement's */
+	tu_assert_rel(s41.cm, 0.78, 1e-14);               /* Sm = Cm B T at the midship station */
+	tu_assert_rel(s41.cp, cb / 0.78, 1e-14);          /* Cp = Cb/Cm */
+	tu_assert_rel(sd->hull.form.cp, cb / 0.78, 1e-14);
+	assert_true(sd->hull.form.p_aft > sd->hull.form.p_fwd); /* LCB aft: the fuller run */
+	/* 41 stations: the PCHIP interpolant of S = Sm (1 - |xi|^p) holds the volume to 1e-4
+	 * (measured 3.5e-5), the LCB to 1e-5 L and Cwp to 1e-5 (Simpson on 400 intervals of
+	 * the interpolated waterline); halving the spacing shrinks the volume error at least
+	 * four-fold (PCHIP is second-order or better on smooth data, Fritsch & Carlson 1980) */
+	assert_true(fabs(e41) < 1e-4);
+	tu_assert_near(s41.lcb, -2.0, 1e-5 * 135.0);
+	tu_assert_near(s41.cwp, 0.75, 1e-5);
+	double e81 = planner_volume_error(81, sd, &s81);
+	if (!(fabs(e81) < 0.25 * fabs(e41)))
+		fail_msg("volume error %g at 41 stations, %g at 81: not converging", e41, e81);
+	tu_assert_near(s81.lcb, -2.0, 0.25 * fabs(s41.lcb + 2.0) + 1e-12);
+	/* the LCB defaults to the lcg, as it must for an even keel */
+	char no_lcb[4096];
+	snprintf(no_lcb, sizeof no_lcb, "%s", variant_of(planner, "    lcb: -2 m\n", ""));
+	ab_error err;
+	const char *path;
+	if (load_text(variant_of(no_lcb, "  lcg: -2 m\n", "  lcg: 1.5 m\n"), sd, &err, &path))
+		fail_msg("%s", err.msg);
+	shipdef_summarize(sd, &s41);
+	tu_assert_near(s41.lcb, 1.5, 1e-5 * 135.0);
+	/* the shipped planner-style frigate loads, and holds its coefficients */
+	if (shipfile_load(tu_src("scenarios/ships/frigate-135.yaml"), NULL, 0, false, sd, &err))
+		fail_msg("frigate-135: %s:%d:%d: %s", err.file, err.line, err.column, err.msg);
+	shipdef_summarize(sd, &s41);
+	tu_assert_rel(s41.cb, 0.47, 1e-4); /* 5203 t: Cb to the 4 figures of the displacement */
+	tu_assert_rel(s41.cm, 0.78, 1e-14);
+	tu_assert_near(s41.cwp, 0.75, 1e-5);
+	tu_assert_near(s41.lcb, -2.0, 1e-5 * 135.0);
+	free(sd);
+}
+
+/* Every rule of the coefficient form, each at the key the user got wrong. */
+static void test_coefficient_errors(void **state)
+{
+	(void)state;
+	const struct bad cases[] = {
+		{"    cm: 0.78\n", "    cm: 0.78\n    cb: 0.52\n", 16, 9, "hull.sectional_area.cb",
+		 "cb = 0.52, but the displacement over L B T gives Cb = 0.47"},
+		{"    cm: 0.78\n", "    cm: 0.78\n    cp: 0.70\n", 16, 9, "hull.sectional_area.cp",
+		 "Cb = Cp Cm, but cp x cm = 0.546 and Cb = 0.47"},
+		{"    cm: 0.78\n", "    cp: 0.45\n", 15, 9, "hull.sectional_area.cp", "Cm = Cb/Cp = 1.044 is more than 1"},
+		{"    cm: 0.78\n", "    cm: 0.5\n", 15, 9, "hull.sectional_area.cm", "Cb = 0.47 must be less than Cm"},
+		{"    cm: 0.78\n", "    cm: 1.05\n", 15, 9, "hull.sectional_area.cm", "must be between 0.5 and 1"},
+		{"    cm: 0.78\n", "", 14, 5, "hull.sectional_area.cm", "needs cm or cp"},
+		{"    lcb: -2 m\n", "    lcb: -20 m\n", 17, 10, "hull.sectional_area.lcb",
+		 "an LCB of -20 m is out of reach with Cp = 0.6026"},
+		{"    cwp: 0.75\n", "    cwp: 0.55\n", 16, 10, "hull.sectional_area.cwp", "Cwp = 0.55 is too fine"},
+		{"    form: coefficients\n", "    form: coefficients\n    stations: 40\n", 15, 15,
+		 "hull.sectional_area.stations", "an odd number of stations"},
+		{"    form: coefficients\n", "    form: coefficients\n    midship_area: 60 m^2\n", 15, 19,
+		 "hull.sectional_area.midship_area", "it takes no `midship_area`"},
+		{"    form: coefficients\n", "    form: parabolic\n", 15, 9, "hull.sectional_area.cm",
+		 "`cm` is a key of `form: coefficients`"},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+		expect_bad_in(planner, &cases[i], i);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -585,6 +700,7 @@ int main(void)
 		cmocka_unit_test(test_offsets_errors), cmocka_unit_test(test_offsets_too_many),
 		cmocka_unit_test(test_offsets_load),   cmocka_unit_test(test_offsets_derived),
 		cmocka_unit_test(test_wigley),
+		cmocka_unit_test(test_coefficient_form), cmocka_unit_test(test_coefficient_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
