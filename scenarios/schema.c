@@ -839,8 +839,8 @@ static void doc_default(const schema_field *f, char *buf, size_t n)
 {
 	if (f->flags & SF_REQUIRED)
 		snprintf(buf, n, "**required**");
-	else if (f->flags & SF_NAN_DEFAULT)
-		snprintf(buf, n, "derived");
+	else if (f->flags & SF_NAN_DEFAULT) /* derived, or required with another key: the doc says which */
+		snprintf(buf, n, "not set");
 	else if (f->type == ST_QTY)
 		fmt_qty(buf, n, f->def, f->dim);
 	else if (f->type == ST_INT)

@@ -11,6 +11,7 @@
 #include "../sim/ab_alloc.h"
 
 #include "../sim/hf.h"
+#include "../sim/ship.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -31,6 +32,17 @@ static ab_status check_kyy(const struct ship_particulars *p, const ynode *node, 
 		return schema_fail(err, node ? ytree_get(node, "kyy") : NULL, path, "kyy",
 		                   "a pitch radius of gyration of %.4g m exceeds half the length (%.4g m)", p->kyy,
 		                   0.5 * p->lpp);
+	return AB_OK;
+}
+
+/* The same bound for the yaw radius: a kzz above half the length is a wrong unit or length
+ * (a ship's is about 0.25 L). */
+static ab_status check_kzz(const struct ship_particulars *p, const ynode *node, const char *path, ab_error *err)
+{
+	if (p->kzz > 0.5 * p->lpp)
+		return schema_fail(err, node ? ytree_get(node, "kzz") : NULL, path, "kzz",
+		                   "a yaw radius of gyration of %.4g m exceeds half the length (%.4g m); a ship's is "
+		                   "about 0.25 L (%.4g m)", p->kzz, 0.5 * p->lpp, 0.25 * p->lpp);
 	return AB_OK;
 }
 
@@ -58,7 +70,7 @@ static ab_status check_particulars(void *obj, const ynode *node, const char *pat
 		return schema_fail(err, ytree_get(node, "zg"), path, "zg",
 		                   "the centre of gravity at z = %.4g m is outside the ship (draft %.4g m)", p->zg,
 		                   p->draft);
-	if (check_kyy(p, node, path, err))
+	if (check_kyy(p, node, path, err) || check_kzz(p, node, path, err))
 		return AB_EINPUT;
 	if (fabs(p->lcg) > 0.25 * p->lpp)
 		return schema_fail(err, ytree_get(node, "lcg"), path, "lcg",
@@ -75,7 +87,7 @@ static const schema_field particulars_fields[] = {
 	       "displacement (mass); required, or give `mass`"),
 	SF_QTY(P, "mass", mass, SF_NAN_DEFAULT | SF_POSITIVE | SF_ALIAS, UNITS_D_MASS, 0, "the same as displacement"),
 	SF_QTY(P, "lcg", lcg, 0, UNITS_D_LENGTH, 0, "x of the centre of gravity, + forward of midship"),
-	SF_QTY(P, "zg", zg, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0, "z of the centre of gravity, + up from the waterline"),
+	SF_QTY(P, "zg", zg, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0, "z of the centre of gravity, + up from the waterline (zg or kg is required)"),
 	SF_QTY(P, "kg", kg, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
 	       "height of the centre of gravity above the keel (instead of zg)"),
 	SF_QTY(P, "kxx", kxx, SF_REQUIRED | SF_POSITIVE, UNITS_D_LENGTH, 0, "roll radius of gyration"),
@@ -126,7 +138,7 @@ static const schema_field station_fields[] = {
 #undef OF
 static const schema station_schema = SCHEMA_DEF("station", station_fields, NULL,
 	"One section of the offsets: its points on the port side, from the keel on the centreline to the "
-	"waterline. At most 1024 points over all stations (SHIPDEF_MAX_OFFSET_POINTS).");
+	"waterline. At most 8192 points over all stations.");
 
 /* One station as read for packing: the same keys, into a struct of its own. */
 struct station_read {
@@ -851,6 +863,34 @@ ab_status shipfile_bind_tree(const ynode *root, int depth, struct ship_def *sd, 
 	return s;
 }
 
+/* The nominal speed within the engine's reach: the steady straight course at it must need
+ * no more than max_rpm, else `abeam maneuver` and every run from that speed fail later,
+ * far from the key at fault. A model whose build fails here is left to the caller's
+ * build, which reports it; a model without a shaft (a derivative set's own X(u)) is not
+ * judged. */
+static ab_status check_speed(const struct ship_def *sd, ab_error *err)
+{
+	if (sd->source.hull_only || isnan(sd->prop.diameter) || !(sd->p.speed > 0.0))
+		return AB_OK;
+	struct ship_model *m = ab_calloc(1, sizeof *m);
+	if (!m)
+		return ab_fail(err, AB_ENOMEM, "out of memory");
+	ab_error e;
+	ab_status s = AB_OK;
+	double v, d, n;
+	if (ship_model_init(m, sd, &e) == AB_OK && m->uses_rpm && ship_trim(m, sd->p.speed, &v, &d, &n, &e) != AB_OK) {
+		double top = m->nrpm ? m->rpm_u[m->nrpm - 1] : 0.0;
+		s = ab_fail(err, AB_EINPUT,
+		            "the nominal speed %.4g kn is out of the engine's reach: with the propeller of %.4g m at "
+		            "max_rpm %.4g rpm the steady course stops at %.3g kn (of the speeds tried, in steps of a tenth "
+		            "of the nominal; %s); lower the speed, or raise max_rpm, the pitch ratio or the diameter",
+		            sd->p.speed / AB_KNOT, sd->prop.diameter, 60.0 * sd->prop.rpm_max, top / AB_KNOT, e.msg);
+		ab_strlcpy(err->field, "particulars.speed", sizeof err->field);
+	}
+	ab_free(m);
+	return s;
+}
+
 ab_status shipfile_finish(struct ship_def *sd, const ynode *root, const char *prefix, ab_error *err)
 {
 	const schema *sch = sd->source.hull_only ? &shipfile_hull_only_schema : &shipfile_schema;
@@ -860,6 +900,8 @@ ab_status shipfile_finish(struct ship_def *sd, const ynode *root, const char *pr
 	ab_error e;
 	ab_error_clear(&e);
 	s = shipdef_complete(sd, &e);
+	if (s == AB_OK)
+		s = check_speed(sd, &e);
 	if (s == AB_OK)
 		return AB_OK;
 	if (err) {

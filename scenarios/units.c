@@ -34,6 +34,7 @@ static const struct unit unit_table[] = {
 	{"ft", 0.3048, UNITS_D_LENGTH},     {"yd", 0.9144, UNITS_D_LENGTH},
 	{"in", 0.0254, UNITS_D_LENGTH},     {"nmi", 1852.0, UNITS_D_LENGTH},
 	{"kg", 1.0, UNITS_D_MASS},          {"t", 1000.0, UNITS_D_MASS},
+	{"LT", 1016.0469088, UNITS_D_MASS}, /* the long ton, 2240 lb of 0.45359237 kg (exact) */
 	{"g", 0.001, UNITS_D_MASS},         {"s", 1.0, UNITS_D_TIME},
 	{"ms", 0.001, UNITS_D_TIME},        {"min", 60.0, UNITS_D_TIME},
 	{"h", 3600.0, UNITS_D_TIME},        {"rad", 1.0, UNITS_D_ANGLE},
@@ -283,6 +284,19 @@ static bool is_sym_char(unsigned char c)
 	return isalpha(c) || c == '%';
 }
 
+/* Unit text u that cannot be read at u[i]; a power written without ^ ("m2", "m**2")
+ * gets the spelling that reads. */
+static ab_status unreadable(const char *u, size_t i, ab_error *err)
+{
+	size_t head = i;
+	while (head > 0 && u[head - 1] == '*')
+		head--;
+	if (isdigit((unsigned char)u[i]) && head > 0 && is_sym_char((unsigned char)u[head - 1]))
+		return ab_fail(err, AB_EINPUT, "cannot read the unit \"%s\" at \"%s\": a power is written with ^ "
+		               "(did you mean \"%.*s^%s\"?)", u, u + i, (int)head, u, u + i);
+	return ab_fail(err, AB_EINPUT, "cannot read the unit \"%s\" at \"%s\"", u, u + i);
+}
+
 /* Reads an optional exponent after a symbol: "^2", "^-1", "2" is not accepted (m2 is
  * ambiguous with a typo), UTF-8 superscripts 2 and 3 are. Advances *i. */
 static bool read_exponent(const char *u, size_t *i, int *p)
@@ -336,7 +350,7 @@ ab_status units_parse_unit(const char *u, double *factor, units_dim *dim, ab_err
 				while (is_sym_char((unsigned char)u[i]))
 					i++;
 			if (i == start)
-				return ab_fail(err, AB_EINPUT, "cannot read the unit \"%s\" at \"%s\"", u, u + i);
+				return unreadable(u, i, err);
 			size_t len = i - start;
 			const struct unit *un = find_unit(u + start, len);
 			if (!un)
@@ -367,7 +381,7 @@ ab_status units_parse_unit(const char *u, double *factor, units_dim *dim, ab_err
 				i += 2;
 				need_factor = true;
 			} else {
-				return ab_fail(err, AB_EINPUT, "cannot read the unit \"%s\" at \"%s\"", u, u + i);
+				return unreadable(u, i, err);
 			}
 		}
 	}

@@ -22,6 +22,22 @@
  * hull, a wrong unit or a shifted station (docs/theory/hull.md §7). */
 #define SHIPDEF_OFFSETS_TOL 0.05
 
+/* The largest midship coefficient let through. Above 1 the midship section is fuller than
+ * its rectangle B x T, which a real section is not; but published particulars round: the
+ * KING GEORGE V's quoted midship section is 1.1 % more than B T (Cm = 1.011, kept as
+ * published in scenarios/ships/king-george-v.yaml). So 1 to 1.02 passes (with a warning)
+ * and more is a wrong area, beam or draft (docs/ships.md, "The checks"). */
+#define SHIPDEF_CM_MAX 1.02
+
+/* Proportions that make a too-small BM the likely cause of a negative GM: L/B above 12
+ * or B/T below 1.5 are outside displacement ships (a Wigley hull has L/B 10, B/T 1.6; a
+ * beam in feet read as metres gives L/B near 30), so the beam is named, else the KG. */
+#define SHIPDEF_GM_LB 12.0
+#define SHIPDEF_GM_BT 1.5
+/* B/T above this (wide ferries and barges reach 5) makes the draft the likely culprit of
+ * a section fuller than B x T: a draft in feet read as metres gives B/T near 9. */
+#define SHIPDEF_BT_MAX 6.0
+
 /* Displaced volume [m^3] = mass / rho. */
 static double shipdef_volume(const struct ship_def *sd)
 {
@@ -33,6 +49,14 @@ static ab_status fail_field(ab_error *err, const char *field, const char *fmt, d
 	ab_fail(err, AB_EINPUT, fmt, a, b);
 	ab_strlcpy(err->field, field, sizeof err->field);
 	return AB_EINPUT;
+}
+
+/* Names field in err, which ab_fail (the argument, evaluated first) has filled: s. */
+static ab_status at_field(ab_error *err, const char *field, ab_status s)
+{
+	if (err)
+		ab_strlcpy(err->field, field, sizeof err->field);
+	return s;
 }
 
 /* Station k of the offsets: the submerged area of the polygon its points make with the
@@ -125,6 +149,29 @@ static ab_status check_offsets_curve(const struct ship_def *sd, const struct hul
 	return AB_OK;
 }
 
+/* Where the parabolic form's volume came from: the key to name when it is wrong. */
+static const char *form_volume_field(const struct ship_form_def *f, int from_particulars)
+{
+	if (from_particulars)
+		return "particulars.displacement";
+	return isfinite(f->displacement) ? "hull.sectional_area.displacement" : "hull.sectional_area.volume";
+}
+
+/* A midship area and a volume whose prismatic Cp = V/(Sm L) is no ship's: names the
+ * volume's key, and a mass in kg meant as t (or the reverse) when 1000 times would fit. */
+static ab_status parabolic_cp_fail(const struct ship_form_def *f, double cp, int from_p, ab_error *err)
+{
+	const char *hint = cp * 1000.0 > 0.2 && cp * 1000.0 < 0.95   ? ": a mass in kg where t was meant?"
+	                   : cp / 1000.0 > 0.2 && cp / 1000.0 < 0.95 ? ": a mass in t where kg was meant?"
+	                   : cp < 0.2 ? " (or the midship area too large)" : " (or the midship area too small)";
+	ab_fail(err, AB_EINPUT,
+	        "the displacement (V = %.6g m^3) and the midship area %.6g m^2 give a prismatic coefficient "
+	        "Cp = V/(Sm L) = %.3g, and a ship's is 0.2 to 0.95: the displacement is too %s%s",
+	        f->volume, f->midship_area, cp, cp < 0.2 ? "small" : "large", hint);
+	ab_strlcpy(err->field, form_volume_field(f, from_p), sizeof err->field);
+	return AB_EINPUT;
+}
+
 static ab_status complete_form(struct ship_def *sd, ab_error *err)
 {
 	struct ship_form_def *f = &sd->hull.form;
@@ -133,7 +180,8 @@ static ab_status complete_form(struct ship_def *sd, ab_error *err)
 	double L = sd->p.lpp;
 	if (isnan(f->volume) && isfinite(f->displacement))
 		f->volume = f->displacement / sd->p.rho;
-	if (isnan(f->volume) && isfinite(sd->p.mass))
+	int vol_from_p = isnan(f->volume) && isfinite(sd->p.mass);
+	if (vol_from_p)
 		f->volume = shipdef_volume(sd);
 	if (isnan(f->midship_area)) {
 		if (isnan(f->volume))
@@ -144,16 +192,21 @@ static ab_status complete_form(struct ship_def *sd, ab_error *err)
 			f->exponent = 2.0;
 		/* V = Sm L p/(p+1): docs/theory/hull.md §2 */
 		f->midship_area = f->volume * (f->exponent + 1.0) / (f->exponent * L);
+		if (f->midship_area > SHIPDEF_CM_MAX * sd->p.beam * sd->p.draft)
+			return at_field(err, "hull.sectional_area.form",
+			                ab_fail(err, AB_EINPUT,
+			                        "the parabolic form (p = %.4g) that holds the displacement needs a midship "
+			                        "area of %.6g m^2, Cm = Sm/(B T) = %.3f, more than %.2f: give the "
+			                        "midship_area, or use `form: coefficients` with cm",
+			                        f->exponent, f->midship_area, f->midship_area / (sd->p.beam * sd->p.draft),
+			                        SHIPDEF_CM_MAX));
 	} else if (isnan(f->exponent)) {
 		if (isnan(f->volume)) {
 			f->exponent = 2.0;
 		} else {
 			double cp = f->volume / (f->midship_area * L);
 			if (!(cp > 0.2 && cp < 0.95))
-				return fail_field(err, "hull.sectional_area.midship_area",
-				                  "the midship area and the volume give a prismatic coefficient %.3f; "
-				                  "expected 0.2 to 0.95 (volume %.6g m^3)",
-				                  cp, f->volume);
+				return parabolic_cp_fail(f, cp, vol_from_p, err);
 			f->exponent = cp / (1.0 - cp);
 		}
 	}
@@ -324,8 +377,58 @@ static ab_status complete_coefficients(struct ship_def *sd, ab_error *err)
 	return s ? s : coef_stations(sd, err);
 }
 
+/* The largest section within B x T (to SHIPDEF_CM_MAX) and the displacement within the
+ * largest section's prism (Cb <= Cm, i.e. Cp <= 1); field names the sections' key. */
+static ab_status check_fullness(const struct ship_def *sd, const struct hull_curve *c, const char *field,
+                                ab_error *err)
+{
+	const struct ship_particulars *p = &sd->p;
+	const struct ship_form_def *f = &sd->hull.form;
+	double sm = hull_max_area(c, NULL), bt = p->beam * p->draft;
+	char key[64];
+	ab_strlcpy(key, field, sizeof key);
+	if (f->form == SHIP_FORM_PARABOLIC)
+		ab_strlcpy(key, "hull.sectional_area.midship_area", sizeof key);
+	else if (f->form == SHIP_FORM_TABLE && strcmp(field, "hull.sectional_area") == 0)
+		ab_strlcpy(key, "hull.sectional_area.area", sizeof key);
+	if (p->lpp / p->beam > SHIPDEF_GM_LB || p->beam / p->draft < SHIPDEF_GM_BT)
+		ab_strlcpy(key, "particulars.beam", sizeof key); /* no ship's proportions: the beam first */
+	else if (p->beam / p->draft > SHIPDEF_BT_MAX)
+		ab_strlcpy(key, "particulars.draft", sizeof key);
+	if (sm > SHIPDEF_CM_MAX * bt)
+		return at_field(err, key,
+		                ab_fail(err, AB_EINPUT,
+		                        "the largest section, %.6g m^2, is more than B x T = %.6g m^2 (beam %.6g m, draft "
+		                        "%.6g m): Cm = %.3f, and %.2f is the most a section can have; a wrong area, beam "
+		                        "or draft (or unit)", sm, bt, p->beam, p->draft, sm / bt, SHIPDEF_CM_MAX));
+	double v = isfinite(p->mass) ? shipdef_volume(sd) : hull_volume(c);
+	if (v > sm * p->lpp)
+		return at_field(err, isfinite(p->mass) ? "particulars.displacement" : key,
+		                ab_fail(err, AB_EINPUT,
+		                        "the displaced volume %.6g m^3 is more than the largest section times the length "
+		                        "(%.6g m^2 x %.6g m): Cp = %.3f > 1, Cb above Cm; the displacement or the "
+		                        "sections are wrong", v, sm, p->lpp, v / (sm * p->lpp)));
+	return AB_OK;
+}
+
+/* A negative GM, with its parts and the likely culprit: the beam when the proportions are
+ * no ship's (a small BM), else the height of the centre of gravity (cg_field). */
+static ab_status gm_fail(const struct ship_def *sd, double kb, double bm, const char *cg_field, ab_error *err)
+{
+	const struct ship_particulars *p = &sd->p;
+	double lb = p->lpp / p->beam, bt = p->beam / p->draft;
+	int beam = lb > SHIPDEF_GM_LB || bt < SHIPDEF_GM_BT;
+	ab_fail(err, AB_EINPUT,
+	        "GM = KB + BM - KG = %.3f + %.3f - %.3f = %.3f m: the ship would capsize; %s (L/B = %.3g, B/T = %.3g)",
+	        kb, bm, p->kg, p->gm,
+	        beam ? "BM = I_T/V is small because the beam is small for the length and draft: a beam in a wrong unit?"
+	             : "KG too high?",
+	        lb, bt);
+	return at_field(err, beam ? "particulars.beam" : cg_field, AB_EINPUT);
+}
+
 static ab_status complete_hydrostatics(struct ship_def *sd, const struct hull_curve *c, const char *field,
-                                      ab_error *err)
+                                      const char *cg_field, ab_error *err)
 {
 	double vol = hull_volume(c);
 	if (isfinite(sd->p.mass)) {
@@ -336,15 +439,17 @@ static ab_status complete_hydrostatics(struct ship_def *sd, const struct hull_cu
 			                  "(more than 10%% apart: a wrong unit or table?)",
 			                  vol, v);
 	}
+	ab_status s = check_fullness(sd, c, field, err);
+	if (s)
+		return s;
 	struct hull_waterplane wp = hull_waterplane(sd, c);
 	struct ship_particulars *p = &sd->p;
 	if (isnan(p->gm) && isfinite(p->kg)) {
 		double v = isfinite(p->mass) ? shipdef_volume(sd) : vol;
-		p->gm = hull_kb_morrish(p->draft, v, wp.area) + wp.it / v - p->kg;
+		double kb = hull_kb_morrish(p->draft, v, wp.area);
+		p->gm = kb + wp.it / v - p->kg;
 		if (!(p->gm > 0.0))
-			return fail_field(err, "particulars.zg",
-			                  "the hydrostatics give GM = %.3f m (KG %.3f m too high?): the ship would capsize",
-			                  p->gm, p->kg);
+			return gm_fail(sd, kb, wp.it / v, cg_field, err);
 	}
 	struct ship_resistance *r = &sd->res;
 	if (isnan(r->cm))
@@ -377,6 +482,7 @@ static void complete_appendages(struct ship_def *sd)
 ab_status shipdef_complete(struct ship_def *sd, ab_error *err)
 {
 	struct ship_particulars *p = &sd->p;
+	const char *cg_field = isnan(p->zg) && isfinite(p->kg) ? "particulars.kg" : "particulars.zg";
 	if (isnan(p->zg) && isfinite(p->kg))
 		p->zg = p->kg - p->draft;
 	else if (isnan(p->kg) && isfinite(p->zg))
@@ -392,7 +498,7 @@ ab_status shipdef_complete(struct ship_def *sd, ab_error *err)
 	hull_curve_init(&c, &sd->hull, p->lpp);
 	if (!derived && (s = check_offsets_curve(sd, &c, err)) != AB_OK)
 		return s;
-	s = complete_hydrostatics(sd, &c, derived ? "hull.offsets" : "hull.sectional_area", err);
+	s = complete_hydrostatics(sd, &c, derived ? "hull.offsets" : "hull.sectional_area", cg_field, err);
 	if (s)
 		return s;
 	complete_appendages(sd);

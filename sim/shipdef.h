@@ -14,9 +14,12 @@
 
 #include <stddef.h>
 
-#define SHIPDEF_MAX_STATIONS 128 /* sections or waterline points per hull */
+/* Fixed tables (plain data, no allocation), sized far above real inputs: a lines plan has
+ * 21 to 41 stations, a CFD or lines-program export 200 to 300 with 20 to 40 points each;
+ * 512 stations and 8192 offset points take those with room, for about 170 kB a ship. */
+#define SHIPDEF_MAX_STATIONS 512 /* sections or waterline points per hull */
 #define SHIPDEF_MAX_TABLE 64     /* rows of a resistance or open-water table */
-#define SHIPDEF_MAX_OFFSET_POINTS 1024 /* offset points over all stations of a hull */
+#define SHIPDEF_MAX_OFFSET_POINTS 8192 /* offset points over all stations of a hull */
 #define SHIPDEF_NAME 64
 
 /* Main particulars and mass properties. */

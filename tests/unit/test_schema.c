@@ -658,7 +658,7 @@ static void test_doc(void **state)
 	                    "|---|---|---|---|\n"
 	                    "| `span` | a length (m) | 2 m | rudder span; from 1 m to 3 m |\n"
 	                    "| `load` | a force (m*kg/s^2) | **required** | design load; positive |\n"
-	                    "| `trim` | a length (m) | derived | from the hydrostatics |\n"
+	                    "| `trim` | a length (m) | not set | from the hydrostatics |\n"
 	                    "| `on` | true/false | true | enabled |\n"
 	                    "| `kind` | one of: derivative \\| slender_body \\| mmg | mmg | model |\n"
 	                    "| `n` | whole number | 1 | blades; from 0 to 4 |\n"

@@ -170,10 +170,12 @@ static void test_parabolic_errors(void **state)
 	/* Cp out of 0.2..0.95: too full and too fine */
 	sd = base_def(L, B, T, V * rho);
 	parabolic(sd, V / (0.96 * L), NAN, NAN);
-	expect_error(sd, "hull.sectional_area.midship_area", "prismatic coefficient 0.960");
+	expect_error(sd, "particulars.displacement", "prismatic coefficient Cp = V/(Sm L) = 0.96, and a ship's is 0.2 "
+	             "to 0.95: the displacement is too large (or the midship area too small)");
 	sd = base_def(L, B, T, V * rho);
 	parabolic(sd, V / (0.19 * L), NAN, NAN);
-	expect_error(sd, "hull.sectional_area.midship_area", "prismatic coefficient 0.190");
+	expect_error(sd, "particulars.displacement", "Cp = V/(Sm L) = 0.19, and a ship's is 0.2 to 0.95: the "
+	             "displacement is too small (or the midship area too large)");
 	/* just inside the range: accepted */
 	ab_error e;
 	sd = base_def(L, B, T, V * rho);
@@ -252,10 +254,14 @@ static void test_box_gm(void **state)
 	assert_true(sd->rudder.x == -38.0 && sd->prop.x == -35.0);
 	free(sd);
 
-	/* KG above the metacentre: KM = T/2 + B^2/(12T) = 7.33 m; KG 7.5 m capsizes */
+	/* KG above the metacentre: KM = T/2 + B^2/(12T) = 7.33 m; KG 7.5 m capsizes, and the
+	 * message has the parts and names the kg given (zg when that is given) */
 	sd = box(L, B, T);
 	sd->p.kg = 7.5;
-	expect_error(sd, "particulars.zg", "the ship would capsize");
+	expect_error(sd, "particulars.kg", "GM = KB + BM - KG = 2.000 + 5.333 - 7.500 = -0.167 m: the ship would capsize");
+	sd = box(L, B, T);
+	sd->p.zg = 3.5; /* KG = zg + T = 7.5 m */
+	expect_error(sd, "particulars.zg", "the ship would capsize; KG too high?");
 }
 
 /* A prism whose 5 stations all have the section (y, z), n points, as offsets only. */
@@ -357,7 +363,7 @@ static void test_offsets_with_table(void **state)
 	/* too few stations, or a station of one point, from a caller that skipped the loader */
 	sd = prism(L, B, T, 1025.0 * L * B * T, 3, yb, zb);
 	sd->hull.off.n = 2;
-	expect_error(sd, "hull.offsets", "offsets need 3 to 128 stations, got 2");
+	expect_error(sd, "hull.offsets", "offsets need 3 to 512 stations, got 2");
 	sd = prism(L, B, T, 1025.0 * L * B * T, 3, yb, zb);
 	sd->hull.off.count[3] = 1;
 	expect_error(sd, "hull.offsets", "station 3: fewer than 2 points");

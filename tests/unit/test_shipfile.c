@@ -391,22 +391,22 @@ static void test_offsets_errors(void **state)
 		expect_bad_in(good_off, &cases[i], i);
 }
 
-/* More than SHIPDEF_MAX_OFFSET_POINTS (1024) points over all stations: 4 stations of 300,
+/* More than SHIPDEF_MAX_OFFSET_POINTS (8192) points over all stations: 4 stations of 2100,
  * refused at the station that would pass the limit. */
 static void test_offsets_too_many(void **state)
 {
 	(void)state;
-	static char text[65536];
+	static char text[262144]; /* 4 x 2100 points of about 15 characters */
 	size_t k = (size_t)snprintf(text, sizeof text, "%.*s", (int)(strstr(good_off, "  offsets:") - good_off),
 	                            good_off);
 	k += (size_t)snprintf(text + k, sizeof text - k, "  offsets:\n");
 	for (int st = 0; st < 4; st++) {
 		k += (size_t)snprintf(text + k, sizeof text - k, "    - {x: %d m, y: {unit: m, values: [0", -45 + 30 * st);
-		for (int j = 1; j < 300; j++)
-			k += (size_t)snprintf(text + k, sizeof text - k, ", %d", j == 299 ? 7 : 0);
+		for (int j = 1; j < 2100; j++)
+			k += (size_t)snprintf(text + k, sizeof text - k, ", %d", j == 2099 ? 7 : 0);
 		k += (size_t)snprintf(text + k, sizeof text - k, "]}, z: {unit: m, values: [0");
-		for (int j = 1; j < 300; j++)
-			k += (size_t)snprintf(text + k, sizeof text - k, ", %.10g", 6.0 * j / 299.0);
+		for (int j = 1; j < 2100; j++)
+			k += (size_t)snprintf(text + k, sizeof text - k, ", %.10g", 6.0 * j / 2099.0);
 		k += (size_t)snprintf(text + k, sizeof text - k, "]}}\n");
 	}
 	snprintf(text + k, sizeof text - k, "%s", strstr(good_off, "rudder:"));
@@ -415,7 +415,7 @@ static void test_offsets_too_many(void **state)
 	const char *path;
 	assert_int_equal(load_text(text, sd, &e, &path), AB_EINPUT);
 	assert_string_equal(e.field, "hull.offsets[3].y");
-	assert_non_null(strstr(e.msg, "more than 1024 offset points over all stations (this one would end at point 1200)"));
+	assert_non_null(strstr(e.msg, "more than 8192 offset points over all stations (this one would end at point 8400)"));
 	assert_int_equal(e.line, 17);
 	assert_int_equal(e.column, 7);
 	free(sd);
@@ -691,6 +691,98 @@ static void test_coefficient_errors(void **state)
 		expect_bad_in(planner, &cases[i], i);
 }
 
+/* The plausibility checks of any hull form, each naming the likely culprit at its key. */
+static void test_plausibility(void **state)
+{
+	(void)state;
+	const char *area = "[0 m^2, 80 m^2, 94 m^2, 80 m^2, 0 m^2]";
+	const struct bad cases[] = {
+		/* a beam in feet: Cm = 94/(4.88 x 6) = 3.2, and L/B = 20.5 names the beam */
+		{"  beam: 16 m\n", "  beam: 16 ft\n", 4, 9, "particulars.beam",
+		 "the largest section, 94 m^2, is more than B x T = 29.2608 m^2"},
+		/* normal proportions: the areas are named (Cm = 94/84 = 1.12) */
+		{"  beam: 16 m\n", "  beam: 14 m\n", 15, 11, "hull.sectional_area.area", "Cm = 1.119, and 1.02 is the most"},
+		/* a box of sections with 5 % more displacement than it holds: Cp > 1 */
+		{area, "[94 m^2, 94 m^2, 94 m^2, 94 m^2, 94 m^2]\n  # 10117 t", 6, 17, "particulars.displacement",
+		 "Cp = 1.050 > 1, Cb above Cm"},
+		/* the parabola scaled to the displacement, no midship area: Cm = 1.5 V/(L B T) */
+		{"    x: {unit: m, values: [-50, -25, 0, 25, 50]}\n    area: [0 m^2, 80 m^2, 94 m^2, 80 m^2, 0 m^2]\n",
+		 "    form: parabolic\n", 14, 11, "hull.sectional_area.form",
+		 "needs a midship area of 102.439 m^2, Cm = Sm/(B T) = 1.067, more than 1.02"},
+		/* kg for t: the prismatic coefficient of a parabolic form, and the culprit */
+		{"    x: {unit: m, values: [-50, -25, 0, 25, 50]}\n    area: [0 m^2, 80 m^2, 94 m^2, 80 m^2, 0 m^2]\n",
+		 "    form: parabolic\n    midship_area: 94 m^2\n  # kg", 6, 17, "particulars.displacement",
+		 "Cp = V/(Sm L) = 0.000727, and a ship's is 0.2 to 0.95: the displacement is too small: a mass in kg "
+		 "where t was meant?"},
+		/* a negative GM with a ship's proportions: the KG the file gives */
+		{"  zg: 0.5 m\n", "  kg: 16 m\n", 8, 7, "particulars.kg", "- 16.000 = -9.433 m: the ship would capsize; KG too high?"},
+		{"  kzz: 25 m\n", "  kzz: 82 m\n", 10, 8, "particulars.kzz", "exceeds half the length (50 m)"},
+		/* the nominal speed out of the engine's reach */
+		{"  speed: 12 kn\n", "  speed: 29 kn\n", 11, 10, "particulars.speed",
+		 "the nominal speed 29 kn is out of the engine's reach"},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const struct bad *b = &cases[i];
+		if (strstr(b->to, "# 10117 t")) {
+			char t[4096];
+			snprintf(t, sizeof t, "%s", variant_of(good, "  displacement: 7000 t\n", "  displacement: 10117 t\n"));
+			struct bad c = *b;
+			c.to = "[94 m^2, 94 m^2, 94 m^2, 94 m^2, 94 m^2]";
+			expect_bad_in(t, &c, i);
+		} else if (strstr(b->to, "# kg")) {
+			char t[4096];
+			snprintf(t, sizeof t, "%s", variant_of(good, "  displacement: 7000 t\n", "  displacement: 7000 kg\n"));
+			struct bad c = *b;
+			c.to = "    form: parabolic\n    midship_area: 94 m^2\n";
+			expect_bad_in(t, &c, i);
+		} else {
+			expect_bad(b, i);
+		}
+	}
+	/* a narrow hull whose sections fit its beam, with a negative GM: L/B = 12.5 names the beam */
+	char narrow[4096];
+	snprintf(narrow, sizeof narrow, "%s", variant_of(good, "  beam: 16 m\n", "  beam: 8 m\n"));
+	char t2[4096];
+	snprintf(t2, sizeof t2, "%s", variant_of(narrow, "  displacement: 7000 t\n", "  displacement: 3500 t\n"));
+	const struct bad nb = {area, "[0 m^2, 40 m^2, 47 m^2, 40 m^2, 0 m^2]", 4, 9, "particulars.beam",
+	                       "BM = I_T/V is small because the beam is small"};
+	expect_bad_in(t2, &nb, 100);
+}
+
+/* A CFD or lines-program export: 301 stations load, and hold the volume of the curve. */
+static void test_many_stations(void **state)
+{
+	(void)state;
+	static char text[32768];
+	enum { N = 301 };
+	size_t k = (size_t)snprintf(text, sizeof text, "%.*s", (int)(strstr(good, "    x:") - good), good);
+	k += (size_t)snprintf(text + k, sizeof text - k, "    x: {unit: m, values: [");
+	for (int i = 0; i < N; i++)
+		k += (size_t)snprintf(text + k, sizeof text - k, "%s%.10g", i ? ", " : "", -50.0 + 100.0 * i / (N - 1));
+	k += (size_t)snprintf(text + k, sizeof text - k, "]}\n    area: {unit: m^2, values: [");
+	/* S = 102.4 (1 - xi^2): the parabola holding 7000 t, V = (2/3) Sm L */
+	double sm = 1.5 * 7000e3 / 1025.0 / 100.0;
+	for (int i = 0; i < N; i++) {
+		double xi = -1.0 + 2.0 * i / (N - 1);
+		k += (size_t)snprintf(text + k, sizeof text - k, "%s%.10g", i ? ", " : "", 0.98 * sm * (1.0 - xi * xi));
+	}
+	snprintf(text + k, sizeof text - k, "]}\n%s", strstr(good, "rudder:"));
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	ab_error e;
+	const char *path;
+	/* 0.98 Sm: Cm = 0.98 x 102.4/96 = 1.045 would be refused; an 18 m beam makes it 0.93
+	 * (and the GM positive) */
+	if (load_text(variant_of(text, "  beam: 16 m\n", "  beam: 18 m\n"), sd, &e, &path))
+		fail_msg("%s:%d:%d: %s", e.file, e.line, e.column, e.msg);
+	assert_int_equal(sd->hull.sec.n, N);
+	struct shipdef_summary sum;
+	shipdef_summarize(sd, &sum);
+	/* PCHIP on 301 stations of a parabola: the volume to 1e-6 (the interpolation error
+	 * is O(h^3) per piece with h = L/300, Fritsch & Carlson 1980) */
+	tu_assert_rel(sum.section_volume, 0.98 * sm * 100.0 * 2.0 / 3.0, 1e-6);
+	free(sd);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -701,6 +793,7 @@ int main(void)
 		cmocka_unit_test(test_offsets_load),   cmocka_unit_test(test_offsets_derived),
 		cmocka_unit_test(test_wigley),
 		cmocka_unit_test(test_coefficient_form), cmocka_unit_test(test_coefficient_errors),
+		cmocka_unit_test(test_plausibility),     cmocka_unit_test(test_many_stations),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -56,6 +56,7 @@ static void test_every_unit(void **state)
 		{"4 m s^-1", UNITS_SPEED, 4.0},         {"8kn", UNITS_SPEED, 8 * kn},
 		{"  -57.77 m  ", UNITS_LENGTH, -57.77}, {"1e3 m", UNITS_LENGTH, 1000.0},
 		{".5 m", UNITS_LENGTH, 0.5},            {"+2 m", UNITS_LENGTH, 2.0},
+		{"5120 LT", UNITS_MASS, 5120 * 2240 * 0.45359237}, /* the long ton: 2240 lb (exact) */
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		double v = NAN;
@@ -134,9 +135,12 @@ static void test_errors(void **state)
 		{"", UNITS_LENGTH, "expected a length"},
 		{"3 m^", UNITS_AREA, "bad exponent"},
 		{"3 m^22", UNITS_AREA, "bad exponent"},
-		{"3 m2", UNITS_AREA, "cannot read the unit"},
+		{"3 m2", UNITS_AREA, "a power is written with ^ (did you mean \"m^2\"?)"},
+		{"3 ft3", UNITS_VOLUME, "(did you mean \"ft^3\"?)"},
+		{"3 kg/m3", UNITS_DENSITY, "(did you mean \"kg/m^3\"?)"},
 		{"3 m/", UNITS_LENGTH, "incomplete unit"},
-		{"3 m**2", UNITS_AREA, "cannot read the unit"},
+		{"3 m**2", UNITS_AREA, "(did you mean \"m^2\"?)"},
+		{"3 lt", UNITS_MASS, "(did you mean \"LT\"?)"},
 		{"3 m^0", UNITS_NONE, "bad exponent"},
 		/* a bare number other than 0 (test_bare_number): the fix in the unit units_format
 		 * shows and the SI one when they differ; where it shows SI, the first usual unit
