@@ -124,7 +124,10 @@ static int check_ship(struct cli *c, const char *path, const struct cli_sets *se
 		free(sd);
 		return cli_report(c, &err);
 	}
-	printf("# %s: a %s, valid\n", path, sd->source.hull_only ? "hull-form-only ship file" : "ship file");
+	printf("# %s: a %s, valid%s\n", path, sd->source.hull_only ? "hull-form-only ship file" : "ship file",
+	       sd->source.nwarnings ? " (with warnings, on stderr)" : "");
+	for (int i = 0; i < sd->source.nwarnings; i++)
+		cli_warn(c, &sd->source.warnings[i]);
 	schema_visit(sd->source.hull_only ? &shipfile_hull_only_schema : &shipfile_schema, sd, "", print_value,
 	             &sd->model);
 	print_summary(sd, "");

@@ -574,6 +574,8 @@ int cmd_maneuver(struct cli *c, int argc, char **argv)
 	ab_error err;
 	ab_error_clear(&err);
 	ab_status s = shipfile_load(o.ship, o.sets.set, o.sets.n, false, sd, &err);
+	for (int i = 0; s == AB_OK && i < sd->source.nwarnings; i++)
+		cli_warn(c, &sd->source.warnings[i]);
 	if (s == AB_OK && !strcmp(o.kind, "step")) {
 		rc = run_step(c, &o, sd, tr);
 		free(sd);

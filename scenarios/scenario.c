@@ -718,6 +718,8 @@ static void validity_warnings(struct scenario *sc, const ynode *node)
 		const ynode *sp = en ? at(en, "initial.speed") : node;
 		char prefix[SCHEMA_KEYLEN + 8];
 		snprintf(prefix, sizeof prefix, "ships.%s", e->id);
+		for (int k = 0; k < e->ship.source.nwarnings && sc->nwarnings < SCENARIO_MAX_WARNINGS; k++)
+			sc->warnings[sc->nwarnings++] = e->ship.source.warnings[k]; /* the ship file's, at their keys */
 		double u = e->init.speed, fn = u / sqrt(g * e->ship.p.lpp);
 		if (fn > WARN_FROUDE)
 			warn(sc, sp, prefix, "initial.speed",

@@ -14,6 +14,7 @@
 #include "../sim/ship.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -90,8 +91,10 @@ static const schema_field particulars_fields[] = {
 	SF_QTY(P, "zg", zg, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0, "z of the centre of gravity, + up from the waterline (zg or kg is required)"),
 	SF_QTY(P, "kg", kg, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
 	       "height of the centre of gravity above the keel (instead of zg)"),
-	SF_QTY(P, "kxx", kxx, SF_REQUIRED | SF_POSITIVE, UNITS_D_LENGTH, 0, "roll radius of gyration"),
-	SF_QTY(P, "kzz", kzz, SF_REQUIRED | SF_POSITIVE, UNITS_D_LENGTH, 0, "yaw radius of gyration"),
+	SF_QTY(P, "kxx", kxx, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "roll radius of gyration (default: 0.40 B, with a warning)"),
+	SF_QTY(P, "kzz", kzz, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "yaw radius of gyration (default: 0.25 lpp, with a warning)"),
 	SF_QTY(P, "kyy", kyy, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
 	       "pitch radius of gyration (default: 0.25 lpp, applied by the seakeeping module)"),
 	SF_QTYR(P, "rho", rho, SF_NOSCALE, UNITS_D_DENSITY, 1025.0, 990.0, 1050.0, "water density"),
@@ -863,6 +866,111 @@ ab_status shipfile_bind_tree(const ynode *root, int depth, struct ship_def *sd, 
 	return s;
 }
 
+/* ---- defaults and warnings ------------------------------------------------------------- */
+
+/* The node of a ship field (dotted, as shipdef_complete names it) under root, or of the
+ * nearest mapping above it that the file has, or root. */
+static const ynode *node_at(const struct ship_def *sd, const ynode *root, const char *prefix, const char *field)
+{
+	if (sd->source.hull_only && strncmp(field, "hull.", 5) == 0)
+		field += 5;
+	char full[256];
+	snprintf(full, sizeof full, "%s%s%s%s", prefix, prefix[0] ? "." : "", sd->source.hull_only ? "ship." : "",
+	         field);
+	const ynode *n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
+	for (char *dot; !n && (dot = strrchr(full, '.')) != NULL;) {
+		*dot = '\0';
+		n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
+	}
+	return n ? n : root;
+}
+
+/* Adds a warning about field (at its node, or its mapping's when the file lacks it). */
+static void ship_warn(struct ship_def *sd, const ynode *root, const char *prefix, const char *field,
+                      const char *fmt, ...) AB_PRINTF(5, 6);
+static void ship_warn(struct ship_def *sd, const ynode *root, const char *prefix, const char *field,
+                      const char *fmt, ...)
+{
+	struct ship_source *src = &sd->source;
+	if (src->nwarnings >= SHIPDEF_MAX_WARNINGS)
+		return;
+	ab_error *w = &src->warnings[src->nwarnings++];
+	ab_error_clear(w);
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(w->msg, sizeof w->msg, fmt, ap);
+	va_end(ap);
+	const ynode *n = root ? node_at(sd, root, prefix, field) : NULL;
+	if (n) {
+		ab_strlcpy(w->file, n->file, sizeof w->file);
+		w->line = n->line;
+		w->column = n->col;
+	}
+	snprintf(w->field, sizeof w->field, "%s%s%s", prefix, prefix[0] ? "." : "", field);
+}
+
+/* What a planner may leave out, filled with the value a naval architect would take and
+ * announced with its source (docs/ships.md, "Defaults and warnings"). kxx: the usual 0.35
+ * to 0.40 B, the upper end as the strip module and the shipped files take (0.4 B);
+ * kzz: 0.25 L, the usual estimate of a ship's yaw (and pitch) radius. */
+#define DEFAULT_KXX_B 0.40
+#define DEFAULT_KZZ_L 0.25
+static void apply_defaults(struct ship_def *sd, const ynode *root, const char *prefix)
+{
+	struct ship_particulars *p = &sd->p;
+	if (isnan(p->kxx)) {
+		p->kxx = DEFAULT_KXX_B * p->beam;
+		ship_warn(sd, root, prefix, "particulars.kxx",
+		          "kxx not given: %.4g m = 0.40 B taken (roll radii of gyration are usually 0.35 to 0.40 B; "
+		          "give kxx from the weight estimate)", p->kxx);
+	}
+	if (isnan(p->kzz)) {
+		p->kzz = DEFAULT_KZZ_L * p->lpp;
+		ship_warn(sd, root, prefix, "particulars.kzz",
+		          "kzz not given: %.4g m = 0.25 L taken (the usual estimate of a ship's yaw radius of "
+		          "gyration; give kzz from the weight estimate)", p->kzz);
+	}
+}
+
+/* Limits of the plausibility warnings (docs/ships.md, "Defaults and warnings"): the rudder
+ * area is usually 1.5 to 2.5 % of L T (DNV's minimum, (L T/100)(1 + 25 (B/L)^2), is about
+ * 1.1 %), warned outside 0.8 to 5 %; kzz/L is 0.22 to 0.28 for ships (MARINER 0.222,
+ * KVLCC2 0.25), warned outside 0.18 to 0.32; the Froude number at the nominal speed
+ * against the 0.30 the hull-force models are made for (no wave making; scenario.c warns
+ * the same of a scenario's initial speed). */
+#define WARN_RUDDER_LO 0.008
+#define WARN_RUDDER_HI 0.05
+#define WARN_KZZ_LO 0.18
+#define WARN_KZZ_HI 0.32
+#define WARN_FROUDE_SHIP 0.30
+
+static void plausibility_warnings(struct ship_def *sd, const ynode *root, const char *prefix)
+{
+	const struct ship_particulars *p = &sd->p;
+	struct shipdef_summary sum;
+	shipdef_summarize(sd, &sum);
+	if (sum.cm > 1.0)
+		ship_warn(sd, root, prefix,
+		          sd->hull.form.form == SHIP_FORM_PARABOLIC ? "hull.sectional_area.midship_area" : "hull.sectional_area",
+		          "Cm = %.4f: the largest section is fuller than B x T (taken, as published figures can be; "
+		          "more than 1.02 is refused)", sum.cm);
+	if (sd->source.hull_only)
+		return;
+	double ar = sd->rudder.area / (p->lpp * p->draft);
+	if (isfinite(ar) && (ar < WARN_RUDDER_LO || ar > WARN_RUDDER_HI))
+		ship_warn(sd, root, prefix, "rudder.area",
+		          "the rudder area is %.2f %% of L T; ships have 1.5 to 2.5 %% (a wrong unit, or a rudder "
+		          "for several?)", 100.0 * ar);
+	double kz = p->kzz / p->lpp;
+	if (kz < WARN_KZZ_LO || kz > WARN_KZZ_HI)
+		ship_warn(sd, root, prefix, "particulars.kzz",
+		          "kzz = %.3f L; a ship's is 0.22 to 0.28 L (the yaw inertia sets how fast she turns)", kz);
+	if (sum.froude > WARN_FROUDE_SHIP)
+		ship_warn(sd, root, prefix, "particulars.speed",
+		          "Froude number %.2f at the nominal speed: beyond the %.2f the hull-force models are made for "
+		          "(no wave making)", sum.froude, WARN_FROUDE_SHIP);
+}
+
 /* The nominal speed within the engine's reach: the steady straight course at it must need
  * no more than max_rpm, else `abeam maneuver` and every run from that speed fail later,
  * far from the key at fault. A model whose build fails here is left to the caller's
@@ -899,26 +1007,19 @@ ab_status shipfile_finish(struct ship_def *sd, const ynode *root, const char *pr
 		return s;
 	ab_error e;
 	ab_error_clear(&e);
+	sd->source.nwarnings = 0;
+	if (!sd->source.hull_only)
+		apply_defaults(sd, root, prefix);
 	s = shipdef_complete(sd, &e);
 	if (s == AB_OK)
 		s = check_speed(sd, &e);
-	if (s == AB_OK)
+	if (s == AB_OK) {
+		plausibility_warnings(sd, root, prefix);
 		return AB_OK;
+	}
 	if (err) {
 		*err = e;
-		const char *field = e.field;
-		if (sd->source.hull_only && strncmp(field, "hull.", 5) == 0)
-			field += 5;
-		char full[256];
-		snprintf(full, sizeof full, "%s%s%s%s", prefix, prefix[0] ? "." : "", sd->source.hull_only ? "ship." : "",
-		         field);
-		const ynode *n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
-		for (char *dot; !n && (dot = strrchr(full, '.')) != NULL;) {
-			*dot = '\0';
-			n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
-		}
-		if (!n)
-			n = root;
+		const ynode *n = node_at(sd, root, prefix, e.field);
 		ab_strlcpy(err->file, n->file, sizeof err->file);
 		err->line = n->line;
 		err->column = n->col;

@@ -14,6 +14,8 @@
 
 #include <stddef.h>
 
+#include "ab.h"
+
 /* Fixed tables (plain data, no allocation), sized far above real inputs: a lines plan has
  * 21 to 41 stations, a CFD or lines-program export 200 to 300 with 20 to 40 points each;
  * 512 stations and 8192 offset points take those with room, for about 170 kB a ship. */
@@ -21,6 +23,7 @@
 #define SHIPDEF_MAX_TABLE 64     /* rows of a resistance or open-water table */
 #define SHIPDEF_MAX_OFFSET_POINTS 8192 /* offset points over all stations of a hull */
 #define SHIPDEF_NAME 64
+#define SHIPDEF_MAX_WARNINGS 8 /* loader warnings kept per ship (defaults and plausibility) */
 
 /* Main particulars and mass properties. */
 struct ship_particulars {
@@ -213,6 +216,9 @@ struct ship_source {
 	char from[256];       /* base ship file of a derived ship, "" when not derived */
 	double froude_scale;  /* [-] geometric scale applied to the base (1 when not derived) */
 	int hull_only;        /* [-] 1: a hull-form-only file (enough for `abeam forces`) */
+	int nwarnings;        /* [-] entries of warnings */
+	ab_error warnings[SHIPDEF_MAX_WARNINGS]; /* the defaults the loader applied and its plausibility
+	                                          * warnings, each at its key (status AB_OK) */
 };
 
 struct ship_def {
@@ -229,8 +235,6 @@ struct ship_def {
 	struct ship_slender slender;
 	struct ship_mmg mmg;
 };
-
-#include "ab.h"
 
 /* Fills the derived fields of sd (those left NaN by the loader) and checks that the
  * parts agree with each other: the sections' volume against the displacement, the

@@ -402,6 +402,18 @@ static void test_validity_warnings(void **state)
 	assert_non_null(strstr(sc->warnings[0].msg, "depth Froude number 0.73"));
 	free(sc);
 	free(text);
+	/* the ship file's own warnings come with the scenario's, under the entry's path */
+	text = expand(base, ship, "");
+	struct shipfile_set r[] = {{"ships.A.rudder.area", "2 m^2"}};
+	sc = load(text, r, 1, &e);
+	if (!sc)
+		fail_msg("%s", e.msg);
+	assert_int_equal(sc->nwarnings, 1);
+	assert_int_equal(sc->warnings[0].status, AB_OK);
+	assert_string_equal(sc->warnings[0].field, "ships.A.rudder.area");
+	assert_non_null(strstr(sc->warnings[0].msg, "the rudder area is 0.15 % of L T"));
+	free(sc);
+	free(text);
 }
 
 /* Failures, a list of reactions and the safety limits, by their paths. */

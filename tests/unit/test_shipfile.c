@@ -783,6 +783,60 @@ static void test_many_stations(void **state)
 	free(sd);
 }
 
+/* A warning of ship sd: its field, position and a part of its message. */
+static void expect_warning(const struct ship_def *sd, int k, const char *field, int line, int col, const char *want)
+{
+	if (k >= sd->source.nwarnings)
+		fail_msg("warning %d of %d (%s)", k, sd->source.nwarnings, want);
+	const ab_error *w = &sd->source.warnings[k];
+	assert_int_equal(w->status, AB_OK);
+	if (strcmp(w->field, field) != 0 || w->line != line || w->column != col || !strstr(w->msg, want))
+		fail_msg("warning %d: %s:%d:%d: %s: %s; expected %s at %d:%d with \"%s\"", k, w->file, w->line, w->column,
+		         w->field, w->msg, field, line, col, want);
+}
+
+/* The defaults a planner may leave to the loader, and the plausibility warnings, each at
+ * its key (or, for a key the file lacks, at its mapping). */
+static void test_defaults_and_warnings(void **state)
+{
+	(void)state;
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	ab_error e;
+	const char *path;
+	/* the planner ship as it is: no warning */
+	if (load_text(planner, sd, &e, &path))
+		fail_msg("%s", e.msg);
+	assert_int_equal(sd->source.nwarnings, 0);
+	/* no kxx, no kzz: 0.40 B and 0.25 L, announced at the particulars' first key */
+	char t[4096];
+	snprintf(t, sizeof t, "%s", variant_of(planner, "  kxx: 6.1 m\n  kzz: 33.75 m\n", ""));
+	if (load_text(t, sd, &e, &path))
+		fail_msg("%s", e.msg);
+	assert_true(sd->p.kxx == 0.40 * 16.0 && sd->p.kzz == 0.25 * 135.0);
+	assert_int_equal(sd->source.nwarnings, 2);
+	expect_warning(sd, 0, "particulars.kxx", 3, 3, "kxx not given: 6.4 m = 0.40 B taken");
+	expect_warning(sd, 1, "particulars.kzz", 3, 3, "kzz not given: 33.75 m = 0.25 L taken");
+	/* a rudder of 3 m^2 is 0.44 % of L T; kzz 0.3 L is at the edge, 0.35 L beyond it */
+	if (load_text(variant_of(planner, "  area: 14 m^2\n", "  area: 3 m^2\n"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	assert_int_equal(sd->source.nwarnings, 1);
+	expect_warning(sd, 0, "rudder.area", 19, 9, "the rudder area is 0.44 % of L T");
+	if (load_text(variant_of(planner, "  kzz: 33.75 m\n", "  kzz: 47.25 m\n"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	expect_warning(sd, 0, "particulars.kzz", 10, 8, "kzz = 0.350 L");
+	/* 26 kn on 135 m is Fn 0.37 (a shaft fast enough for it) */
+	snprintf(t, sizeof t, "%s", variant_of(planner, "  speed: 18 kn\n", "  speed: 26 kn\n"));
+	if (load_text(variant_of(t, "  max_rpm: 200 rpm\n", "  max_rpm: 400 rpm\n"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	expect_warning(sd, 0, "particulars.speed", 11, 10, "Froude number 0.37 at the nominal speed");
+	/* KING GEORGE V's published Cm 1.011: taken, with a warning at the midship area */
+	if (shipfile_load(tu_src("scenarios/ships/king-george-v.yaml"), NULL, 0, true, sd, &e))
+		fail_msg("%s", e.msg);
+	assert_int_equal(sd->source.nwarnings, 1);
+	expect_warning(sd, 0, "hull.sectional_area.midship_area", 26, 51, "Cm = 1.0108: the largest section is fuller");
+	free(sd);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -794,6 +848,7 @@ int main(void)
 		cmocka_unit_test(test_wigley),
 		cmocka_unit_test(test_coefficient_form), cmocka_unit_test(test_coefficient_errors),
 		cmocka_unit_test(test_plausibility),     cmocka_unit_test(test_many_stations),
+		cmocka_unit_test(test_defaults_and_warnings),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
