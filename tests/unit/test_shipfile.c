@@ -717,6 +717,9 @@ static void test_plausibility(void **state)
 		/* a negative GM with a ship's proportions: the KG the file gives */
 		{"  zg: 0.5 m\n", "  kg: 16 m\n", 8, 7, "particulars.kg", "- 16.000 = -9.433 m: the ship would capsize; KG too high?"},
 		{"  kzz: 25 m\n", "  kzz: 82 m\n", 10, 8, "particulars.kzz", "exceeds half the length (50 m)"},
+		/* a power without ^, at the value, with the spelling that reads */
+		{"  area: 12 m^2\n", "  area: 12 m2\n", 17, 9, "rudder.area",
+		 "cannot read the unit \"m2\" at \"2\": a power is written with ^ (did you mean \"m^2\"?)"},
 		/* the nominal speed out of the engine's reach */
 		{"  speed: 12 kn\n", "  speed: 29 kn\n", 11, 10, "particulars.speed",
 		 "the nominal speed 29 kn is out of the engine's reach"},
@@ -803,6 +806,10 @@ static void test_defaults_and_warnings(void **state)
 	struct ship_def *sd = calloc(1, sizeof *sd);
 	ab_error e;
 	const char *path;
+	/* a displacement in long tons (2240 lb) reads: 5120.8 LT is 5203.0 t */
+	if (load_text(variant_of(planner, "5203 t", "5120.8 LT"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	tu_assert_rel(sd->p.mass, 5120.8 * 2240.0 * 0.45359237, 1e-15);
 	/* the planner ship as it is: no warning */
 	if (load_text(planner, sd, &e, &path))
 		fail_msg("%s", e.msg);
