@@ -11,8 +11,10 @@
 #include "../sim/ab_alloc.h"
 
 #include "../sim/hf.h"
+#include "../sim/ship.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,6 +33,17 @@ static ab_status check_kyy(const struct ship_particulars *p, const ynode *node, 
 		return schema_fail(err, node ? ytree_get(node, "kyy") : NULL, path, "kyy",
 		                   "a pitch radius of gyration of %.4g m exceeds half the length (%.4g m)", p->kyy,
 		                   0.5 * p->lpp);
+	return AB_OK;
+}
+
+/* The same bound for the yaw radius: a kzz above half the length is a wrong unit or length
+ * (a ship's is about 0.25 L). */
+static ab_status check_kzz(const struct ship_particulars *p, const ynode *node, const char *path, ab_error *err)
+{
+	if (p->kzz > 0.5 * p->lpp)
+		return schema_fail(err, node ? ytree_get(node, "kzz") : NULL, path, "kzz",
+		                   "a yaw radius of gyration of %.4g m exceeds half the length (%.4g m); a ship's is "
+		                   "about 0.25 L (%.4g m)", p->kzz, 0.5 * p->lpp, 0.25 * p->lpp);
 	return AB_OK;
 }
 
@@ -58,7 +71,7 @@ static ab_status check_particulars(void *obj, const ynode *node, const char *pat
 		return schema_fail(err, ytree_get(node, "zg"), path, "zg",
 		                   "the centre of gravity at z = %.4g m is outside the ship (draft %.4g m)", p->zg,
 		                   p->draft);
-	if (check_kyy(p, node, path, err))
+	if (check_kyy(p, node, path, err) || check_kzz(p, node, path, err))
 		return AB_EINPUT;
 	if (fabs(p->lcg) > 0.25 * p->lpp)
 		return schema_fail(err, ytree_get(node, "lcg"), path, "lcg",
@@ -75,11 +88,13 @@ static const schema_field particulars_fields[] = {
 	       "displacement (mass); required, or give `mass`"),
 	SF_QTY(P, "mass", mass, SF_NAN_DEFAULT | SF_POSITIVE | SF_ALIAS, UNITS_D_MASS, 0, "the same as displacement"),
 	SF_QTY(P, "lcg", lcg, 0, UNITS_D_LENGTH, 0, "x of the centre of gravity, + forward of midship"),
-	SF_QTY(P, "zg", zg, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0, "z of the centre of gravity, + up from the waterline"),
+	SF_QTY(P, "zg", zg, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0, "z of the centre of gravity, + up from the waterline (zg or kg is required)"),
 	SF_QTY(P, "kg", kg, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
 	       "height of the centre of gravity above the keel (instead of zg)"),
-	SF_QTY(P, "kxx", kxx, SF_REQUIRED | SF_POSITIVE, UNITS_D_LENGTH, 0, "roll radius of gyration"),
-	SF_QTY(P, "kzz", kzz, SF_REQUIRED | SF_POSITIVE, UNITS_D_LENGTH, 0, "yaw radius of gyration"),
+	SF_QTY(P, "kxx", kxx, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "roll radius of gyration (default: 0.40 B, with a warning)"),
+	SF_QTY(P, "kzz", kzz, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "yaw radius of gyration (default: 0.25 lpp, with a warning)"),
 	SF_QTY(P, "kyy", kyy, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
 	       "pitch radius of gyration (default: 0.25 lpp, applied by the seakeeping module)"),
 	SF_QTYR(P, "rho", rho, SF_NOSCALE, UNITS_D_DENSITY, 1025.0, 990.0, 1050.0, "water density"),
@@ -126,7 +141,7 @@ static const schema_field station_fields[] = {
 #undef OF
 static const schema station_schema = SCHEMA_DEF("station", station_fields, NULL,
 	"One section of the offsets: its points on the port side, from the keel on the centreline to the "
-	"waterline. At most 1024 points over all stations (SHIPDEF_MAX_OFFSET_POINTS).");
+	"waterline. At most 8192 points over all stations.");
 
 /* One station as read for packing: the same keys, into a struct of its own. */
 struct station_read {
@@ -313,12 +328,34 @@ static void scale_offsets(struct ship_offsets *o, double lambda)
 
 /* ---- hull form ------------------------------------------------------------------------ */
 
-static const char *const form_names[] = {"table", "parabolic", NULL};
+static const char *const form_names[] = {"table", "parabolic", "coefficients", NULL};
+
+/* The coefficient form's keys belong to it alone, and it takes no table nor parabola keys. */
+static ab_status check_coefficients(const struct ship_hull *h, const ynode *node, const char *path, ab_error *err)
+{
+	static const char *const own[] = {"cb", "cp", "cm", "cwp", "lcb"};
+	static const char *const other[] = {"x", "area", "beam", "draft", "midship_area", "exponent"};
+	int coef = h->form.form == SHIP_FORM_COEFFICIENTS;
+	for (size_t i = 0; node && i < (coef ? sizeof other : sizeof own) / sizeof own[0]; i++) {
+		const char *k = coef ? other[i] : own[i];
+		const ynode *v = ytree_get(node, k);
+		if (v)
+			return schema_fail(err, v, path, k,
+			                   coef ? "`form: coefficients` generates the sections from cb, cp, cm, cwp and lcb: "
+			                          "it takes no `%s`"
+			                        : "`%s` is a key of `form: coefficients` (the sections from the form "
+			                          "coefficients)", k);
+	}
+	return AB_OK;
+}
 
 static ab_status check_sections(void *obj, const ynode *node, const char *path, ab_error *err)
 {
 	struct ship_hull *h = obj;
 	struct ship_sections *s = &h->sec;
+	ab_status cs = check_coefficients(h, node, path, err);
+	if (cs || h->form.form == SHIP_FORM_COEFFICIENTS)
+		return cs;
 	if (h->form.form == SHIP_FORM_PARABOLIC) {
 		if (node && (ytree_get(node, "x") || ytree_get(node, "area")))
 			return schema_fail(err, node, path, "form",
@@ -349,7 +386,7 @@ static ab_status check_sections(void *obj, const ynode *node, const char *path, 
 #define H struct ship_hull
 static const schema_field sections_fields[] = {
 	SF_ENUM(H, "form", form.form, form_names, SHIP_FORM_TABLE,
-	        "`table` (x and area) or `parabolic` (S = Sm (1 - |2x/L|^p))"),
+	        "`table` (x and area), `parabolic` (S = Sm (1 - |2x/L|^p)) or `coefficients` (from cb, cp, cm, cwp, lcb)"),
 	SF_ARR(H, "x", sec.x, sec.n, SHIPDEF_MAX_STATIONS, SF_INCREASING, UNITS_D_LENGTH,
 	       "stations, + forward of midship, stern first"),
 	SF_ARR(H, "area", sec.area, sec.narea, SHIPDEF_MAX_STATIONS, 0, UNITS_D_AREA, "submerged sectional area"),
@@ -366,6 +403,16 @@ static const schema_field sections_fields[] = {
 	SF_QTYR(H, "exponent", form.exponent, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.3, 10.0,
 	        "parabolic: exponent p (2: a parabola; default: fitted to the volume, else 2)"),
 	SF_INT(H, "stations", form.stations, 0, 41, 5, SHIPDEF_MAX_STATIONS, "parabolic: stations generated"),
+	SF_QTYR(H, "cb", form.cb, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.25, 0.95,
+	        "coefficients: block coefficient V/(L B T) (default: from the displacement; checked against it)"),
+	SF_QTYR(H, "cp", form.cp, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.4, 0.95,
+	        "coefficients: prismatic coefficient V/(Sm L) (default: Cb/Cm)"),
+	SF_QTYR(H, "cm", form.cm, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.5, 1.0,
+	        "coefficients: midship section coefficient Sm/(B T) (default: Cb/Cp)"),
+	SF_QTYR(H, "cwp", form.cwp, SF_NAN_DEFAULT, UNITS_D_NONE, 0, 0.5, 0.98,
+	        "coefficients: waterplane coefficient Awp/(L B) (default: no waterline, (B/2) sqrt(S/Smax))"),
+	SF_QTY(H, "lcb", form.lcb, SF_NAN_DEFAULT, UNITS_D_LENGTH, 0,
+	       "coefficients: x of the centre of buoyancy, + forward of midship (default: the lcg)"),
 };
 static const schema sections_schema = SCHEMA_DEF("sectional_area", sections_fields, check_sections,
 	"The submerged sectional-area curve S(x), as a table or a parametric form.");
@@ -819,6 +866,139 @@ ab_status shipfile_bind_tree(const ynode *root, int depth, struct ship_def *sd, 
 	return s;
 }
 
+/* ---- defaults and warnings ------------------------------------------------------------- */
+
+/* The node of a ship field (dotted, as shipdef_complete names it) under root, or of the
+ * nearest mapping above it that the file has, or root. */
+static const ynode *node_at(const struct ship_def *sd, const ynode *root, const char *prefix, const char *field)
+{
+	if (sd->source.hull_only && strncmp(field, "hull.", 5) == 0)
+		field += 5;
+	char full[256];
+	snprintf(full, sizeof full, "%s%s%s%s", prefix, prefix[0] ? "." : "", sd->source.hull_only ? "ship." : "",
+	         field);
+	const ynode *n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
+	for (char *dot; !n && (dot = strrchr(full, '.')) != NULL;) {
+		*dot = '\0';
+		n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
+	}
+	return n ? n : root;
+}
+
+/* Adds a warning about field (at its node, or its mapping's when the file lacks it). */
+static void ship_warn(struct ship_def *sd, const ynode *root, const char *prefix, const char *field,
+                      const char *fmt, ...) AB_PRINTF(5, 6);
+static void ship_warn(struct ship_def *sd, const ynode *root, const char *prefix, const char *field,
+                      const char *fmt, ...)
+{
+	struct ship_source *src = &sd->source;
+	if (src->nwarnings >= SHIPDEF_MAX_WARNINGS)
+		return;
+	ab_error *w = &src->warnings[src->nwarnings++];
+	ab_error_clear(w);
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(w->msg, sizeof w->msg, fmt, ap);
+	va_end(ap);
+	const ynode *n = root ? node_at(sd, root, prefix, field) : NULL;
+	if (n) {
+		ab_strlcpy(w->file, n->file, sizeof w->file);
+		w->line = n->line;
+		w->column = n->col;
+	}
+	snprintf(w->field, sizeof w->field, "%s%s%s", prefix, prefix[0] ? "." : "", field);
+}
+
+/* What a planner may leave out, filled with the value a naval architect would take and
+ * announced with its source (docs/ships.md, "Defaults and warnings"). kxx: the usual 0.35
+ * to 0.40 B, the upper end as the strip module and the shipped files take (0.4 B);
+ * kzz: 0.25 L, the usual estimate of a ship's yaw (and pitch) radius. */
+#define DEFAULT_KXX_B 0.40
+#define DEFAULT_KZZ_L 0.25
+static void apply_defaults(struct ship_def *sd, const ynode *root, const char *prefix)
+{
+	struct ship_particulars *p = &sd->p;
+	if (isnan(p->kxx)) {
+		p->kxx = DEFAULT_KXX_B * p->beam;
+		ship_warn(sd, root, prefix, "particulars.kxx",
+		          "kxx not given: %.4g m = 0.40 B taken (roll radii of gyration are usually 0.35 to 0.40 B; "
+		          "give kxx from the weight estimate)", p->kxx);
+	}
+	if (isnan(p->kzz)) {
+		p->kzz = DEFAULT_KZZ_L * p->lpp;
+		ship_warn(sd, root, prefix, "particulars.kzz",
+		          "kzz not given: %.4g m = 0.25 L taken (the usual estimate of a ship's yaw radius of "
+		          "gyration; give kzz from the weight estimate)", p->kzz);
+	}
+}
+
+/* Limits of the plausibility warnings (docs/ships.md, "Defaults and warnings"): the rudder
+ * area is usually 1.5 to 2.5 % of L T (DNV's minimum, (L T/100)(1 + 25 (B/L)^2), is about
+ * 1.1 %), warned outside 0.8 to 5 %; kzz/L is 0.22 to 0.28 for ships (MARINER 0.222,
+ * KVLCC2 0.25), warned outside 0.18 to 0.32; the Froude number at the nominal speed
+ * against the 0.30 the hull-force models are made for (no wave making; scenario.c warns
+ * the same of a scenario's initial speed). */
+#define WARN_RUDDER_LO 0.008
+#define WARN_RUDDER_HI 0.05
+#define WARN_KZZ_LO 0.18
+#define WARN_KZZ_HI 0.32
+#define WARN_FROUDE_SHIP 0.30
+
+static void plausibility_warnings(struct ship_def *sd, const ynode *root, const char *prefix)
+{
+	const struct ship_particulars *p = &sd->p;
+	struct shipdef_summary sum;
+	shipdef_summarize(sd, &sum);
+	if (sum.cm > 1.0)
+		ship_warn(sd, root, prefix,
+		          sd->hull.form.form == SHIP_FORM_PARABOLIC ? "hull.sectional_area.midship_area" : "hull.sectional_area",
+		          "Cm = %.4f: the largest section is fuller than B x T (taken, as published figures can be; "
+		          "more than 1.02 is refused)", sum.cm);
+	if (sd->source.hull_only)
+		return;
+	double ar = sd->rudder.area / (p->lpp * p->draft);
+	if (isfinite(ar) && (ar < WARN_RUDDER_LO || ar > WARN_RUDDER_HI))
+		ship_warn(sd, root, prefix, "rudder.area",
+		          "the rudder area is %.2f %% of L T; ships have 1.5 to 2.5 %% (a wrong unit, or a rudder "
+		          "for several?)", 100.0 * ar);
+	double kz = p->kzz / p->lpp;
+	if (kz < WARN_KZZ_LO || kz > WARN_KZZ_HI)
+		ship_warn(sd, root, prefix, "particulars.kzz",
+		          "kzz = %.3f L; a ship's is 0.22 to 0.28 L (the yaw inertia sets how fast she turns)", kz);
+	if (sum.froude > WARN_FROUDE_SHIP)
+		ship_warn(sd, root, prefix, "particulars.speed",
+		          "Froude number %.2f at the nominal speed: beyond the %.2f the hull-force models are made for "
+		          "(no wave making)", sum.froude, WARN_FROUDE_SHIP);
+}
+
+/* The nominal speed within the engine's reach: the steady straight course at it must need
+ * no more than max_rpm, else `abeam maneuver` and every run from that speed fail later,
+ * far from the key at fault. A model whose build fails here is left to the caller's
+ * build, which reports it; a model without a shaft (a derivative set's own X(u)) is not
+ * judged. */
+static ab_status check_speed(const struct ship_def *sd, ab_error *err)
+{
+	if (sd->source.hull_only || isnan(sd->prop.diameter) || !(sd->p.speed > 0.0))
+		return AB_OK;
+	struct ship_model *m = ab_calloc(1, sizeof *m);
+	if (!m)
+		return ab_fail(err, AB_ENOMEM, "out of memory");
+	ab_error e;
+	ab_status s = AB_OK;
+	double v, d, n;
+	if (ship_model_init(m, sd, &e) == AB_OK && m->uses_rpm && ship_trim(m, sd->p.speed, &v, &d, &n, &e) != AB_OK) {
+		double top = m->nrpm ? m->rpm_u[m->nrpm - 1] : 0.0;
+		s = ab_fail(err, AB_EINPUT,
+		            "the nominal speed %.4g kn is out of the engine's reach: with the propeller of %.4g m at "
+		            "max_rpm %.4g rpm the steady course stops at %.3g kn (of the speeds tried, in steps of a tenth "
+		            "of the nominal; %s); lower the speed, or raise max_rpm, the pitch ratio or the diameter",
+		            sd->p.speed / AB_KNOT, sd->prop.diameter, 60.0 * sd->prop.rpm_max, top / AB_KNOT, e.msg);
+		ab_strlcpy(err->field, "particulars.speed", sizeof err->field);
+	}
+	ab_free(m);
+	return s;
+}
+
 ab_status shipfile_finish(struct ship_def *sd, const ynode *root, const char *prefix, ab_error *err)
 {
 	const schema *sch = sd->source.hull_only ? &shipfile_hull_only_schema : &shipfile_schema;
@@ -827,24 +1007,19 @@ ab_status shipfile_finish(struct ship_def *sd, const ynode *root, const char *pr
 		return s;
 	ab_error e;
 	ab_error_clear(&e);
+	sd->source.nwarnings = 0;
+	if (!sd->source.hull_only)
+		apply_defaults(sd, root, prefix);
 	s = shipdef_complete(sd, &e);
 	if (s == AB_OK)
+		s = check_speed(sd, &e);
+	if (s == AB_OK) {
+		plausibility_warnings(sd, root, prefix);
 		return AB_OK;
+	}
 	if (err) {
 		*err = e;
-		const char *field = e.field;
-		if (sd->source.hull_only && strncmp(field, "hull.", 5) == 0)
-			field += 5;
-		char full[256];
-		snprintf(full, sizeof full, "%s%s%s%s", prefix, prefix[0] ? "." : "", sd->source.hull_only ? "ship." : "",
-		         field);
-		const ynode *n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
-		for (char *dot; !n && (dot = strrchr(full, '.')) != NULL;) {
-			*dot = '\0';
-			n = ytree_find(root, full + strlen(prefix) + (prefix[0] ? 1 : 0));
-		}
-		if (!n)
-			n = root;
+		const ynode *n = node_at(sd, root, prefix, e.field);
 		ab_strlcpy(err->file, n->file, sizeof err->file);
 		err->line = n->line;
 		err->column = n->col;

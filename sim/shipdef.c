@@ -22,6 +22,22 @@
  * hull, a wrong unit or a shifted station (docs/theory/hull.md §7). */
 #define SHIPDEF_OFFSETS_TOL 0.05
 
+/* The largest midship coefficient let through. Above 1 the midship section is fuller than
+ * its rectangle B x T, which a real section is not; but published particulars round: the
+ * KING GEORGE V's quoted midship section is 1.1 % more than B T (Cm = 1.011, kept as
+ * published in scenarios/ships/king-george-v.yaml). So 1 to 1.02 passes (with a warning)
+ * and more is a wrong area, beam or draft (docs/ships.md, "The checks"). */
+#define SHIPDEF_CM_MAX 1.02
+
+/* Proportions that make a too-small BM the likely cause of a negative GM: L/B above 12
+ * or B/T below 1.5 are outside displacement ships (a Wigley hull has L/B 10, B/T 1.6; a
+ * beam in feet read as metres gives L/B near 30), so the beam is named, else the KG. */
+#define SHIPDEF_GM_LB 12.0
+#define SHIPDEF_GM_BT 1.5
+/* B/T above this (wide ferries and barges reach 5) makes the draft the likely culprit of
+ * a section fuller than B x T: a draft in feet read as metres gives B/T near 9. */
+#define SHIPDEF_BT_MAX 6.0
+
 /* Displaced volume [m^3] = mass / rho. */
 static double shipdef_volume(const struct ship_def *sd)
 {
@@ -33,6 +49,14 @@ static ab_status fail_field(ab_error *err, const char *field, const char *fmt, d
 	ab_fail(err, AB_EINPUT, fmt, a, b);
 	ab_strlcpy(err->field, field, sizeof err->field);
 	return AB_EINPUT;
+}
+
+/* Names field in err, which ab_fail (the argument, evaluated first) has filled: s. */
+static ab_status at_field(ab_error *err, const char *field, ab_status s)
+{
+	if (err)
+		ab_strlcpy(err->field, field, sizeof err->field);
+	return s;
 }
 
 /* Station k of the offsets: the submerged area of the polygon its points make with the
@@ -125,6 +149,29 @@ static ab_status check_offsets_curve(const struct ship_def *sd, const struct hul
 	return AB_OK;
 }
 
+/* Where the parabolic form's volume came from: the key to name when it is wrong. */
+static const char *form_volume_field(const struct ship_form_def *f, int from_particulars)
+{
+	if (from_particulars)
+		return "particulars.displacement";
+	return isfinite(f->displacement) ? "hull.sectional_area.displacement" : "hull.sectional_area.volume";
+}
+
+/* A midship area and a volume whose prismatic Cp = V/(Sm L) is no ship's: names the
+ * volume's key, and a mass in kg meant as t (or the reverse) when 1000 times would fit. */
+static ab_status parabolic_cp_fail(const struct ship_form_def *f, double cp, int from_p, ab_error *err)
+{
+	const char *hint = cp * 1000.0 > 0.2 && cp * 1000.0 < 0.95   ? ": a mass in kg where t was meant?"
+	                   : cp / 1000.0 > 0.2 && cp / 1000.0 < 0.95 ? ": a mass in t where kg was meant?"
+	                   : cp < 0.2 ? " (or the midship area too large)" : " (or the midship area too small)";
+	ab_fail(err, AB_EINPUT,
+	        "the displacement (V = %.6g m^3) and the midship area %.6g m^2 give a prismatic coefficient "
+	        "Cp = V/(Sm L) = %.3g, and a ship's is 0.2 to 0.95: the displacement is too %s%s",
+	        f->volume, f->midship_area, cp, cp < 0.2 ? "small" : "large", hint);
+	ab_strlcpy(err->field, form_volume_field(f, from_p), sizeof err->field);
+	return AB_EINPUT;
+}
+
 static ab_status complete_form(struct ship_def *sd, ab_error *err)
 {
 	struct ship_form_def *f = &sd->hull.form;
@@ -133,7 +180,8 @@ static ab_status complete_form(struct ship_def *sd, ab_error *err)
 	double L = sd->p.lpp;
 	if (isnan(f->volume) && isfinite(f->displacement))
 		f->volume = f->displacement / sd->p.rho;
-	if (isnan(f->volume) && isfinite(sd->p.mass))
+	int vol_from_p = isnan(f->volume) && isfinite(sd->p.mass);
+	if (vol_from_p)
 		f->volume = shipdef_volume(sd);
 	if (isnan(f->midship_area)) {
 		if (isnan(f->volume))
@@ -144,16 +192,21 @@ static ab_status complete_form(struct ship_def *sd, ab_error *err)
 			f->exponent = 2.0;
 		/* V = Sm L p/(p+1): docs/theory/hull.md §2 */
 		f->midship_area = f->volume * (f->exponent + 1.0) / (f->exponent * L);
+		if (f->midship_area > SHIPDEF_CM_MAX * sd->p.beam * sd->p.draft)
+			return at_field(err, "hull.sectional_area.form",
+			                ab_fail(err, AB_EINPUT,
+			                        "the parabolic form (p = %.4g) that holds the displacement needs a midship "
+			                        "area of %.6g m^2, Cm = Sm/(B T) = %.3f, more than %.2f: give the "
+			                        "midship_area, or use `form: coefficients` with cm",
+			                        f->exponent, f->midship_area, f->midship_area / (sd->p.beam * sd->p.draft),
+			                        SHIPDEF_CM_MAX));
 	} else if (isnan(f->exponent)) {
 		if (isnan(f->volume)) {
 			f->exponent = 2.0;
 		} else {
 			double cp = f->volume / (f->midship_area * L);
 			if (!(cp > 0.2 && cp < 0.95))
-				return fail_field(err, "hull.sectional_area.midship_area",
-				                  "the midship area and the volume give a prismatic coefficient %.3f; "
-				                  "expected 0.2 to 0.95 (volume %.6g m^3)",
-				                  cp, f->volume);
+				return parabolic_cp_fail(f, cp, vol_from_p, err);
 			f->exponent = cp / (1.0 - cp);
 		}
 	}
@@ -178,8 +231,204 @@ static ab_status complete_form(struct ship_def *sd, ab_error *err)
 	return AB_OK;
 }
 
+/* ---- the coefficient form (docs/theory/hull.md §2a) ------------------------------------ */
+
+/* The half-body prismatics the form may use: exponents p = C/(1 - C) from 0.5 (a hollow,
+ * pointed end) to 10 (a nearly parallel body, as the parabolic form's exponent range) */
+#define COEF_C_MIN (1.0 / 3.0)
+#define COEF_C_MAX (10.0 / 11.0)
+
+/* Cb given beside a displacement: planners round Cb to 2 or 3 figures (0.005 of 0.5 is
+ * 1 %); 2 % apart is another displacement, draft or unit. The same for Cb against Cp Cm. */
+#define COEF_CB_TOL 0.02
+
+/* First moment of a half body S = Sm (1 - xi^p) on xi in [0, 1], over Sm:
+ * p/(2 (p + 2)) = C/(2 (2 - C)) with C = p/(p + 1) (docs/theory/hull.md eq. 2b) */
+static double half_body_moment(double c)
+{
+	return c / (2.0 * (2.0 - c));
+}
+
+/* LCB [m] of the two-part form with half-body prismatics cf (fore) and ca (aft): eq. 2b */
+static double coef_lcb(double cf, double ca, double lpp)
+{
+	return 0.5 * lpp * (half_body_moment(cf) - half_body_moment(ca)) / (cf + ca);
+}
+
+/* Cb, Cp and Cm of the form from the displacement and what the file gives of them. */
+static ab_status coef_fineness(struct ship_def *sd, double *vol, ab_error *err)
+{
+	struct ship_form_def *f = &sd->hull.form;
+	const struct ship_particulars *p = &sd->p;
+	double lbt = p->lpp * p->beam * p->draft;
+	if (isnan(*vol) && isnan(f->cb))
+		return fail_field(err, "hull.sectional_area.cb",
+		                  "the coefficient form needs a displacement or cb (got neither: %g, %g)", *vol, f->cb);
+	if (isnan(*vol))
+		*vol = f->cb * lbt;
+	double cb = *vol / lbt;
+	if (isfinite(f->cb) && fabs(f->cb / cb - 1.0) > COEF_CB_TOL)
+		return fail_field(err, "hull.sectional_area.cb",
+		                  "cb = %.4g, but the displacement over L B T gives Cb = %.4g: the displacement, a "
+		                  "main dimension or cb is wrong (more than 2 %% apart)", f->cb, cb);
+	if (isnan(f->cm) && isnan(f->cp))
+		return fail_field(err, "hull.sectional_area.cm",
+		                  "the coefficient form needs cm or cp (or both; got %g and %g)", f->cm, f->cp);
+	if (isfinite(f->cm) && isfinite(f->cp) && fabs(f->cp * f->cm / cb - 1.0) > COEF_CB_TOL)
+		return fail_field(err, "hull.sectional_area.cp",
+		                  "Cb = Cp Cm, but cp x cm = %.4g and Cb = %.4g (from the displacement and L B T): one "
+		                  "of cp, cm or the displacement is wrong", f->cp * f->cm, cb);
+	int cp_given = isfinite(f->cp);
+	if (isnan(f->cm))
+		f->cm = cb / f->cp;
+	f->cp = cb / f->cm;
+	if (f->cm > 1.0)
+		return fail_field(err, "hull.sectional_area.cp",
+		                  "Cm = Cb/Cp = %.4g is more than 1 (a midship section fuller than B x T): cp is too "
+		                  "small for Cb = %.4g", f->cm, cb);
+	if (!cp_given && f->cp > COEF_C_MAX)
+		return fail_field(err, "hull.sectional_area.cm",
+		                  "Cp = Cb/Cm = %.4g: Cb = %.4g must be less than Cm (a hull finer than its midship "
+		                  "section's prism): cm is too small, or the displacement too large", f->cp, cb);
+	f->cb = cb;
+	return AB_OK;
+}
+
+/* The fore and after bodies' prismatics that hold Cp and the LCB: cf + ca = 2 Cp, and the
+ * LCB of eq. 2b increases with cf, so bisection on cf finds it (docs/theory/hull.md §2a). */
+static ab_status coef_split(struct ship_form_def *f, double lpp, ab_error *err)
+{
+	double lo = fmax(COEF_C_MIN, 2.0 * f->cp - COEF_C_MAX), hi = fmin(COEF_C_MAX, 2.0 * f->cp - COEF_C_MIN);
+	if (!(lo <= hi))
+		return fail_field(err, "hull.sectional_area.cp",
+		                  "Cp = %.4g is outside what the form can make (%.3f to 0.909)", f->cp, COEF_C_MIN);
+	double a = coef_lcb(lo, 2.0 * f->cp - lo, lpp), b = coef_lcb(hi, 2.0 * f->cp - hi, lpp);
+	if (f->lcb < a || f->lcb > b) {
+		ab_fail(err, AB_EINPUT,
+		        "an LCB of %.4g m is out of reach with Cp = %.4g: the form's LCB lies between %.4g m and "
+		        "%.4g m (%.2f %% to %.2f %% of L)", f->lcb, f->cp, a, b, 100.0 * a / lpp, 100.0 * b / lpp);
+		ab_strlcpy(err->field, "hull.sectional_area.lcb", sizeof err->field);
+		return AB_EINPUT;
+	}
+	for (int i = 0; i < 200 && hi - lo > 1e-15; i++) {
+		double mid = 0.5 * (lo + hi);
+		if (coef_lcb(mid, 2.0 * f->cp - mid, lpp) < f->lcb)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	double cf = 0.5 * (lo + hi), ca = 2.0 * f->cp - cf;
+	f->p_fwd = cf / (1.0 - cf);
+	f->p_aft = ca / (1.0 - ca);
+	return AB_OK;
+}
+
+/* The stations of the form, S = Sm (1 - |xi|^p) with p the fore or after body's (eq. 2a),
+ * and when cwp is given the waterline b = (B/2) (1 - |xi|^q), q = Cwp/(1 - Cwp) (eq. 3a);
+ * every section must fit in the rectangle of its waterline beam and the draft. */
+static ab_status coef_stations(struct ship_def *sd, ab_error *err)
+{
+	struct ship_form_def *f = &sd->hull.form;
+	struct ship_sections *sec = &sd->hull.sec;
+	struct ship_waterline *wl = &sd->hull.wl;
+	double L = sd->p.lpp, sm = f->cm * sd->p.beam * sd->p.draft;
+	f->q_wl = isfinite(f->cwp) ? f->cwp / (1.0 - f->cwp) : AB_NAN;
+	if (isfinite(f->q_wl) && wl->n)
+		return fail_field(err, "hull.sectional_area.cwp", "give cwp or a `waterline:` table, not both (%g, %g "
+		                  "stations)", f->cwp, (double)wl->n);
+	sec->n = sec->narea = (size_t)f->stations;
+	sec->nbeam = sec->ndraft = 0;
+	if (isfinite(f->q_wl))
+		wl->n = wl->nhb = sec->n;
+	int gen_wl = isfinite(f->q_wl);
+	for (size_t i = 0; i < sec->n; i++) {
+		double xi = -1.0 + 2.0 * (double)i / (double)(sec->n - 1);
+		sec->x[i] = 0.5 * L * xi;
+		sec->area[i] = sm * (1.0 - pow(fabs(xi), xi > 0.0 ? f->p_fwd : f->p_aft));
+		if (!gen_wl)
+			continue;
+		wl->x[i] = sec->x[i];
+		wl->half_breadth[i] = 0.5 * sd->p.beam * (1.0 - pow(fabs(xi), f->q_wl));
+		if (sec->area[i] > 2.0 * wl->half_breadth[i] * sd->p.draft * (1.0 + 1e-12))
+			return fail_field(err, "hull.sectional_area.cwp",
+			                  "Cwp = %.4g is too fine for the sections: at x = %.4g m the section would be "
+			                  "fuller than its waterline beam times the draft (raise cwp, or lower cp or cm)",
+			                  f->cwp, sec->x[i]);
+	}
+	return AB_OK;
+}
+
+static ab_status complete_coefficients(struct ship_def *sd, ab_error *err)
+{
+	struct ship_form_def *f = &sd->hull.form;
+	double vol = isfinite(f->volume) ? f->volume : isfinite(f->displacement) ? f->displacement / sd->p.rho
+	                                                                          : shipdef_volume(sd);
+	ab_status s = coef_fineness(sd, &vol, err);
+	if (s)
+		return s;
+	f->volume = vol;
+	if (isnan(f->lcb))
+		f->lcb = isfinite(sd->p.lcg) ? sd->p.lcg : 0.0;
+	if (f->stations % 2 == 0)
+		return fail_field(err, "hull.sectional_area.stations",
+		                  "the coefficient form needs an odd number of stations (one at midship), got %g (%g "
+		                  "intervals)", (double)f->stations, (double)(f->stations - 1));
+	s = coef_split(f, sd->p.lpp, err);
+	return s ? s : coef_stations(sd, err);
+}
+
+/* The largest section within B x T (to SHIPDEF_CM_MAX) and the displacement within the
+ * largest section's prism (Cb <= Cm, i.e. Cp <= 1); field names the sections' key. */
+static ab_status check_fullness(const struct ship_def *sd, const struct hull_curve *c, const char *field,
+                                ab_error *err)
+{
+	const struct ship_particulars *p = &sd->p;
+	const struct ship_form_def *f = &sd->hull.form;
+	double sm = hull_max_area(c, NULL), bt = p->beam * p->draft;
+	char key[64];
+	ab_strlcpy(key, field, sizeof key);
+	if (f->form == SHIP_FORM_PARABOLIC)
+		ab_strlcpy(key, "hull.sectional_area.midship_area", sizeof key);
+	else if (f->form == SHIP_FORM_TABLE && strcmp(field, "hull.sectional_area") == 0)
+		ab_strlcpy(key, "hull.sectional_area.area", sizeof key);
+	if (p->lpp / p->beam > SHIPDEF_GM_LB || p->beam / p->draft < SHIPDEF_GM_BT)
+		ab_strlcpy(key, "particulars.beam", sizeof key); /* no ship's proportions: the beam first */
+	else if (p->beam / p->draft > SHIPDEF_BT_MAX)
+		ab_strlcpy(key, "particulars.draft", sizeof key);
+	if (sm > SHIPDEF_CM_MAX * bt)
+		return at_field(err, key,
+		                ab_fail(err, AB_EINPUT,
+		                        "the largest section, %.6g m^2, is more than B x T = %.6g m^2 (beam %.6g m, draft "
+		                        "%.6g m): Cm = %.3f, and %.2f is the most a section can have; a wrong area, beam "
+		                        "or draft (or unit)", sm, bt, p->beam, p->draft, sm / bt, SHIPDEF_CM_MAX));
+	double v = isfinite(p->mass) ? shipdef_volume(sd) : hull_volume(c);
+	if (v > sm * p->lpp)
+		return at_field(err, isfinite(p->mass) ? "particulars.displacement" : key,
+		                ab_fail(err, AB_EINPUT,
+		                        "the displaced volume %.6g m^3 is more than the largest section times the length "
+		                        "(%.6g m^2 x %.6g m): Cp = %.3f > 1, Cb above Cm; the displacement or the "
+		                        "sections are wrong", v, sm, p->lpp, v / (sm * p->lpp)));
+	return AB_OK;
+}
+
+/* A negative GM, with its parts and the likely culprit: the beam when the proportions are
+ * no ship's (a small BM), else the height of the centre of gravity (cg_field). */
+static ab_status gm_fail(const struct ship_def *sd, double kb, double bm, const char *cg_field, ab_error *err)
+{
+	const struct ship_particulars *p = &sd->p;
+	double lb = p->lpp / p->beam, bt = p->beam / p->draft;
+	int beam = lb > SHIPDEF_GM_LB || bt < SHIPDEF_GM_BT;
+	ab_fail(err, AB_EINPUT,
+	        "GM = KB + BM - KG = %.3f + %.3f - %.3f = %.3f m: the ship would capsize; %s (L/B = %.3g, B/T = %.3g)",
+	        kb, bm, p->kg, p->gm,
+	        beam ? "BM = I_T/V is small because the beam is small for the length and draft: a beam in a wrong unit?"
+	             : "KG too high?",
+	        lb, bt);
+	return at_field(err, beam ? "particulars.beam" : cg_field, AB_EINPUT);
+}
+
 static ab_status complete_hydrostatics(struct ship_def *sd, const struct hull_curve *c, const char *field,
-                                      ab_error *err)
+                                      const char *cg_field, ab_error *err)
 {
 	double vol = hull_volume(c);
 	if (isfinite(sd->p.mass)) {
@@ -190,15 +439,17 @@ static ab_status complete_hydrostatics(struct ship_def *sd, const struct hull_cu
 			                  "(more than 10%% apart: a wrong unit or table?)",
 			                  vol, v);
 	}
+	ab_status s = check_fullness(sd, c, field, err);
+	if (s)
+		return s;
 	struct hull_waterplane wp = hull_waterplane(sd, c);
 	struct ship_particulars *p = &sd->p;
 	if (isnan(p->gm) && isfinite(p->kg)) {
 		double v = isfinite(p->mass) ? shipdef_volume(sd) : vol;
-		p->gm = hull_kb_morrish(p->draft, v, wp.area) + wp.it / v - p->kg;
+		double kb = hull_kb_morrish(p->draft, v, wp.area);
+		p->gm = kb + wp.it / v - p->kg;
 		if (!(p->gm > 0.0))
-			return fail_field(err, "particulars.zg",
-			                  "the hydrostatics give GM = %.3f m (KG %.3f m too high?): the ship would capsize",
-			                  p->gm, p->kg);
+			return gm_fail(sd, kb, wp.it / v, cg_field, err);
 	}
 	struct ship_resistance *r = &sd->res;
 	if (isnan(r->cm))
@@ -231,6 +482,7 @@ static void complete_appendages(struct ship_def *sd)
 ab_status shipdef_complete(struct ship_def *sd, ab_error *err)
 {
 	struct ship_particulars *p = &sd->p;
+	const char *cg_field = isnan(p->zg) && isfinite(p->kg) ? "particulars.kg" : "particulars.zg";
 	if (isnan(p->zg) && isfinite(p->kg))
 		p->zg = p->kg - p->draft;
 	else if (isnan(p->kg) && isfinite(p->zg))
@@ -239,14 +491,14 @@ ab_status shipdef_complete(struct ship_def *sd, ab_error *err)
 	ab_status s = complete_offsets(sd, &derived, err);
 	if (s)
 		return s;
-	s = complete_form(sd, err);
+	s = sd->hull.form.form == SHIP_FORM_COEFFICIENTS ? complete_coefficients(sd, err) : complete_form(sd, err);
 	if (s)
 		return s;
 	struct hull_curve c;
 	hull_curve_init(&c, &sd->hull, p->lpp);
 	if (!derived && (s = check_offsets_curve(sd, &c, err)) != AB_OK)
 		return s;
-	s = complete_hydrostatics(sd, &c, derived ? "hull.offsets" : "hull.sectional_area", err);
+	s = complete_hydrostatics(sd, &c, derived ? "hull.offsets" : "hull.sectional_area", cg_field, err);
 	if (s)
 		return s;
 	complete_appendages(sd);

@@ -14,10 +14,16 @@
 
 #include <stddef.h>
 
-#define SHIPDEF_MAX_STATIONS 128 /* sections or waterline points per hull */
+#include "ab.h"
+
+/* Fixed tables (plain data, no allocation), sized far above real inputs: a lines plan has
+ * 21 to 41 stations, a CFD or lines-program export 200 to 300 with 20 to 40 points each;
+ * 512 stations and 8192 offset points take those with room, for about 170 kB a ship. */
+#define SHIPDEF_MAX_STATIONS 512 /* sections or waterline points per hull */
 #define SHIPDEF_MAX_TABLE 64     /* rows of a resistance or open-water table */
-#define SHIPDEF_MAX_OFFSET_POINTS 1024 /* offset points over all stations of a hull */
+#define SHIPDEF_MAX_OFFSET_POINTS 8192 /* offset points over all stations of a hull */
 #define SHIPDEF_NAME 64
+#define SHIPDEF_MAX_WARNINGS 8 /* loader warnings kept per ship (defaults and plausibility) */
 
 /* Main particulars and mass properties. */
 struct ship_particulars {
@@ -48,8 +54,10 @@ struct ship_sections {
 	double draft[SHIPDEF_MAX_STATIONS];  /* [m] draft of the section */
 };
 
-/* Parametric sectional-area curve, used when no table is given. */
-enum ship_form { SHIP_FORM_TABLE = 0, SHIP_FORM_PARABOLIC = 1 };
+/* Parametric sectional-area curve, used when no table is given. The coefficient form
+ * (docs/theory/hull.md §2a) generates a table of `stations` sections and a waterline from
+ * the form coefficients a planner has. */
+enum ship_form { SHIP_FORM_TABLE = 0, SHIP_FORM_PARABOLIC = 1, SHIP_FORM_COEFFICIENTS = 2 };
 struct ship_form_def {
 	int form;              /* enum ship_form */
 	double midship_area;   /* [m^2] area at midship; NaN: from displacement */
@@ -57,6 +65,13 @@ struct ship_form_def {
 	double displacement;   /* [kg] mass the curve is scaled to (volume = displacement / rho); NaN: none */
 	double exponent;       /* [-] p of S = Sm (1 - |2x/L|^p); 2 is the parabola; NaN: fitted to volume */
 	int stations;          /* [-] stations generated for tables and plots */
+	double cb;             /* [-] coefficients: block coefficient V/(L B T); NaN: from the displacement */
+	double cp;             /* [-] coefficients: prismatic coefficient V/(Sm L); NaN: Cb/Cm */
+	double cm;             /* [-] coefficients: midship coefficient Sm/(B T); NaN: Cb/Cp */
+	double cwp;            /* [-] coefficients: waterplane coefficient Awp/(L B); NaN: no waterline generated */
+	double lcb;            /* [m] coefficients: x of the centre of buoyancy, + forward of midship; NaN: the lcg */
+	double p_fwd, p_aft;   /* [-] coefficients: exponents of the fore and after bodies (output) */
+	double q_wl;           /* [-] coefficients: exponent of the waterline (output; NaN: none generated) */
 };
 
 /* Waterline outline (for clearance); half-breadths at stations, stern to bow. */
@@ -201,6 +216,9 @@ struct ship_source {
 	char from[256];       /* base ship file of a derived ship, "" when not derived */
 	double froude_scale;  /* [-] geometric scale applied to the base (1 when not derived) */
 	int hull_only;        /* [-] 1: a hull-form-only file (enough for `abeam forces`) */
+	int nwarnings;        /* [-] entries of warnings */
+	ab_error warnings[SHIPDEF_MAX_WARNINGS]; /* the defaults the loader applied and its plausibility
+	                                          * warnings, each at its key (status AB_OK) */
 };
 
 struct ship_def {
@@ -217,8 +235,6 @@ struct ship_def {
 	struct ship_slender slender;
 	struct ship_mmg mmg;
 };
-
-#include "ab.h"
 
 /* Fills the derived fields of sd (those left NaN by the loader) and checks that the
  * parts agree with each other: the sections' volume against the displacement, the

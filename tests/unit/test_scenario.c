@@ -424,6 +424,18 @@ static void test_validity_warnings(void **state)
 	assert_non_null(strstr(sc->warnings[1].msg, "less than A's draft 8.23 m: its keel is below the sea bed"));
 	free(sc);
 	free(text);
+	/* the ship file's own warnings come with the scenario's, under the entry's path */
+	text = expand(base, ship, "");
+	struct shipfile_set r[] = {{"ships.A.rudder.area", "2 m^2"}};
+	sc = load(text, r, 1, &e);
+	if (!sc)
+		fail_msg("%s", e.msg);
+	assert_int_equal(sc->nwarnings, 1);
+	assert_int_equal(sc->warnings[0].status, AB_OK);
+	assert_string_equal(sc->warnings[0].field, "ships.A.rudder.area");
+	assert_non_null(strstr(sc->warnings[0].msg, "the rudder area is 0.15 % of L T"));
+	free(sc);
+	free(text);
 }
 
 /* base with its A edited (from -> to) and the lines of a ship B (B's ship file @SHIP@)

@@ -391,22 +391,22 @@ static void test_offsets_errors(void **state)
 		expect_bad_in(good_off, &cases[i], i);
 }
 
-/* More than SHIPDEF_MAX_OFFSET_POINTS (1024) points over all stations: 4 stations of 300,
+/* More than SHIPDEF_MAX_OFFSET_POINTS (8192) points over all stations: 4 stations of 2100,
  * refused at the station that would pass the limit. */
 static void test_offsets_too_many(void **state)
 {
 	(void)state;
-	static char text[65536];
+	static char text[262144]; /* 4 x 2100 points of about 15 characters */
 	size_t k = (size_t)snprintf(text, sizeof text, "%.*s", (int)(strstr(good_off, "  offsets:") - good_off),
 	                            good_off);
 	k += (size_t)snprintf(text + k, sizeof text - k, "  offsets:\n");
 	for (int st = 0; st < 4; st++) {
 		k += (size_t)snprintf(text + k, sizeof text - k, "    - {x: %d m, y: {unit: m, values: [0", -45 + 30 * st);
-		for (int j = 1; j < 300; j++)
-			k += (size_t)snprintf(text + k, sizeof text - k, ", %d", j == 299 ? 7 : 0);
+		for (int j = 1; j < 2100; j++)
+			k += (size_t)snprintf(text + k, sizeof text - k, ", %d", j == 2099 ? 7 : 0);
 		k += (size_t)snprintf(text + k, sizeof text - k, "]}, z: {unit: m, values: [0");
-		for (int j = 1; j < 300; j++)
-			k += (size_t)snprintf(text + k, sizeof text - k, ", %.10g", 6.0 * j / 299.0);
+		for (int j = 1; j < 2100; j++)
+			k += (size_t)snprintf(text + k, sizeof text - k, ", %.10g", 6.0 * j / 2099.0);
 		k += (size_t)snprintf(text + k, sizeof text - k, "]}}\n");
 	}
 	snprintf(text + k, sizeof text - k, "%s", strstr(good_off, "rudder:"));
@@ -415,7 +415,7 @@ static void test_offsets_too_many(void **state)
 	const char *path;
 	assert_int_equal(load_text(text, sd, &e, &path), AB_EINPUT);
 	assert_string_equal(e.field, "hull.offsets[3].y");
-	assert_non_null(strstr(e.msg, "more than 1024 offset points over all stations (this one would end at point 1200)"));
+	assert_non_null(strstr(e.msg, "more than 8192 offset points over all stations (this one would end at point 8400)"));
 	assert_int_equal(e.line, 17);
 	assert_int_equal(e.column, 7);
 	free(sd);
@@ -576,6 +576,274 @@ static void test_wigley(void **state)
 	free(sd);
 }
 
+/* A planner's ship: the particulars and the form coefficients, no sections. */
+static const char planner[] =
+	"name: planner ship\n"                                /* 1 */
+	"particulars:\n"                                      /* 2 */
+	"  lpp: 135 m\n"                                      /* 3 */
+	"  beam: 16 m\n"                                      /* 4 */
+	"  draft: 5 m\n"                                      /* 5 */
+	"  displacement: 5203 t\n"                            /* 6 */
+	"  lcg: -2 m\n"                                       /* 7 */
+	"  kg: 7.2 m\n"                                       /* 8 */
+	"  kxx: 6.1 m\n"                                      /* 9 */
+	"  kzz: 33.75 m\n"                                    /* 10 */
+	"  speed: 18 kn\n"                                    /* 11 */
+	"hull:\n"                                             /* 12 */
+	"  sectional_area:\n"                                 /* 13 */
+	"    form: coefficients\n"                            /* 14 */
+	"    cm: 0.78\n"                                      /* 15 */
+	"    cwp: 0.75\n"                                     /* 16 */
+	"    lcb: -2 m\n"                                     /* 17 */
+	"rudder:\n"                                           /* 18 */
+	"  area: 14 m^2\n"                                    /* 19 */
+	"  max_angle: 35 deg\n"                               /* 20 */
+	"propeller:\n"                                        /* 21 */
+	"  diameter: 4.2 m\n"                                 /* 22 */
+	"  max_rpm: 200 rpm\n"                                /* 23 */
+	"model: slender_body\n";                              /* 24 */
+
+/* The relative error of the sections' volume, against V = displacement/rho, of the
+ * planner ship generated on n stations; *sd is the loaded ship. */
+static double planner_volume_error(int n, struct ship_def *sd, struct shipdef_summary *sum)
+{
+	char st[64];
+	snprintf(st, sizeof st, "    form: coefficients\n    stations: %d\n", n);
+	ab_error e;
+	const char *path;
+	if (load_text(variant_of(planner, "    form: coefficients\n", st), sd, &e, &path))
+		fail_msg("%d stations: %s:%d:%d: %s", n, e.file, e.line, e.column, e.msg);
+	shipdef_summarize(sd, sum);
+	return sum->section_volume / sum->volume - 1.0;
+}
+
+/* The coefficient form honours what it was given: Cb, Cp and Cm exactly (they come from
+ * the displacement and the midship station, which is the largest, PCHIP not overshooting
+ * its data); the sections' volume, LCB and Cwp to the quadrature error of the generated
+ * stations, which the test measures by halving the spacing. */
+static void test_coefficient_form(void **state)
+{
+	(void)state;
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	struct shipdef_summary s41, s81;
+	double e41 = planner_volume_error(41, sd, &s41);
+	double cb = 5203e3 / 1025.0 / (135.0 * 16.0 * 5.0);
+	tu_assert_rel(s41.cb, cb, 1e-14);                 /* the displacement's */
+	tu_assert_rel(s41.cm, 0.78, 1e-14);               /* Sm = Cm B T at the midship station */
+	tu_assert_rel(s41.cp, cb / 0.78, 1e-14);          /* Cp = Cb/Cm */
+	tu_assert_rel(sd->hull.form.cp, cb / 0.78, 1e-14);
+	assert_true(sd->hull.form.p_aft > sd->hull.form.p_fwd); /* LCB aft: the fuller run */
+	/* 41 stations: the PCHIP interpolant of S = Sm (1 - |xi|^p) holds the volume to 1e-4
+	 * (measured 3.5e-5), the LCB to 1e-5 L and Cwp to 1e-5 (Simpson on 400 intervals of
+	 * the interpolated waterline); halving the spacing shrinks the volume error at least
+	 * four-fold (PCHIP is second-order or better on smooth data, Fritsch & Carlson 1980) */
+	assert_true(fabs(e41) < 1e-4);
+	tu_assert_near(s41.lcb, -2.0, 1e-5 * 135.0);
+	tu_assert_near(s41.cwp, 0.75, 1e-5);
+	double e81 = planner_volume_error(81, sd, &s81);
+	if (!(fabs(e81) < 0.25 * fabs(e41)))
+		fail_msg("volume error %g at 41 stations, %g at 81: not converging", e41, e81);
+	tu_assert_near(s81.lcb, -2.0, 0.25 * fabs(s41.lcb + 2.0) + 1e-12);
+	/* the LCB defaults to the lcg, as it must for an even keel */
+	char no_lcb[4096];
+	snprintf(no_lcb, sizeof no_lcb, "%s", variant_of(planner, "    lcb: -2 m\n", ""));
+	ab_error err;
+	const char *path;
+	if (load_text(variant_of(no_lcb, "  lcg: -2 m\n", "  lcg: 1.5 m\n"), sd, &err, &path))
+		fail_msg("%s", err.msg);
+	shipdef_summarize(sd, &s41);
+	tu_assert_near(s41.lcb, 1.5, 1e-5 * 135.0);
+	/* the shipped planner-style frigate loads, and holds its coefficients */
+	if (shipfile_load(tu_src("scenarios/ships/frigate-135.yaml"), NULL, 0, false, sd, &err))
+		fail_msg("frigate-135: %s:%d:%d: %s", err.file, err.line, err.column, err.msg);
+	shipdef_summarize(sd, &s41);
+	tu_assert_rel(s41.cb, 0.47, 1e-4); /* 5203 t: Cb to the 4 figures of the displacement */
+	tu_assert_rel(s41.cm, 0.78, 1e-14);
+	tu_assert_near(s41.cwp, 0.75, 1e-5);
+	tu_assert_near(s41.lcb, -2.0, 1e-5 * 135.0);
+	free(sd);
+}
+
+/* Every rule of the coefficient form, each at the key the user got wrong. */
+static void test_coefficient_errors(void **state)
+{
+	(void)state;
+	const struct bad cases[] = {
+		{"    cm: 0.78\n", "    cm: 0.78\n    cb: 0.52\n", 16, 9, "hull.sectional_area.cb",
+		 "cb = 0.52, but the displacement over L B T gives Cb = 0.47"},
+		{"    cm: 0.78\n", "    cm: 0.78\n    cp: 0.70\n", 16, 9, "hull.sectional_area.cp",
+		 "Cb = Cp Cm, but cp x cm = 0.546 and Cb = 0.47"},
+		{"    cm: 0.78\n", "    cp: 0.45\n", 15, 9, "hull.sectional_area.cp", "Cm = Cb/Cp = 1.044 is more than 1"},
+		{"    cm: 0.78\n", "    cm: 0.5\n", 15, 9, "hull.sectional_area.cm", "Cb = 0.47 must be less than Cm"},
+		{"    cm: 0.78\n", "    cm: 1.05\n", 15, 9, "hull.sectional_area.cm", "must be between 0.5 and 1"},
+		{"    cm: 0.78\n", "", 14, 5, "hull.sectional_area.cm", "needs cm or cp"},
+		{"    lcb: -2 m\n", "    lcb: -20 m\n", 17, 10, "hull.sectional_area.lcb",
+		 "an LCB of -20 m is out of reach with Cp = 0.6026"},
+		{"    cwp: 0.75\n", "    cwp: 0.55\n", 16, 10, "hull.sectional_area.cwp", "Cwp = 0.55 is too fine"},
+		{"    form: coefficients\n", "    form: coefficients\n    stations: 40\n", 15, 15,
+		 "hull.sectional_area.stations", "an odd number of stations"},
+		{"    form: coefficients\n", "    form: coefficients\n    midship_area: 60 m^2\n", 15, 19,
+		 "hull.sectional_area.midship_area", "it takes no `midship_area`"},
+		{"    form: coefficients\n", "    form: parabolic\n", 15, 9, "hull.sectional_area.cm",
+		 "`cm` is a key of `form: coefficients`"},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+		expect_bad_in(planner, &cases[i], i);
+}
+
+/* The plausibility checks of any hull form, each naming the likely culprit at its key. */
+static void test_plausibility(void **state)
+{
+	(void)state;
+	const char *area = "[0 m^2, 80 m^2, 94 m^2, 80 m^2, 0 m^2]";
+	const struct bad cases[] = {
+		/* a beam in feet: Cm = 94/(4.88 x 6) = 3.2, and L/B = 20.5 names the beam */
+		{"  beam: 16 m\n", "  beam: 16 ft\n", 4, 9, "particulars.beam",
+		 "the largest section, 94 m^2, is more than B x T = 29.2608 m^2"},
+		/* normal proportions: the areas are named (Cm = 94/84 = 1.12) */
+		{"  beam: 16 m\n", "  beam: 14 m\n", 15, 11, "hull.sectional_area.area", "Cm = 1.119, and 1.02 is the most"},
+		/* a box of sections with 5 % more displacement than it holds: Cp > 1 */
+		{area, "[94 m^2, 94 m^2, 94 m^2, 94 m^2, 94 m^2]\n  # 10117 t", 6, 17, "particulars.displacement",
+		 "Cp = 1.050 > 1, Cb above Cm"},
+		/* the parabola scaled to the displacement, no midship area: Cm = 1.5 V/(L B T) */
+		{"    x: {unit: m, values: [-50, -25, 0, 25, 50]}\n    area: [0 m^2, 80 m^2, 94 m^2, 80 m^2, 0 m^2]\n",
+		 "    form: parabolic\n", 14, 11, "hull.sectional_area.form",
+		 "needs a midship area of 102.439 m^2, Cm = Sm/(B T) = 1.067, more than 1.02"},
+		/* kg for t: the prismatic coefficient of a parabolic form, and the culprit */
+		{"    x: {unit: m, values: [-50, -25, 0, 25, 50]}\n    area: [0 m^2, 80 m^2, 94 m^2, 80 m^2, 0 m^2]\n",
+		 "    form: parabolic\n    midship_area: 94 m^2\n  # kg", 6, 17, "particulars.displacement",
+		 "Cp = V/(Sm L) = 0.000727, and a ship's is 0.2 to 0.95: the displacement is too small: a mass in kg "
+		 "where t was meant?"},
+		/* a negative GM with a ship's proportions: the KG the file gives */
+		{"  zg: 0.5 m\n", "  kg: 16 m\n", 8, 7, "particulars.kg", "- 16.000 = -9.433 m: the ship would capsize; KG too high?"},
+		{"  kzz: 25 m\n", "  kzz: 82 m\n", 10, 8, "particulars.kzz", "exceeds half the length (50 m)"},
+		/* a power without ^, at the value, with the spelling that reads */
+		{"  area: 12 m^2\n", "  area: 12 m2\n", 17, 9, "rudder.area",
+		 "cannot read the unit \"m2\" at \"2\": a power is written with ^ (did you mean \"m^2\"?)"},
+		/* the nominal speed out of the engine's reach */
+		{"  speed: 12 kn\n", "  speed: 29 kn\n", 11, 10, "particulars.speed",
+		 "the nominal speed 29 kn is out of the engine's reach"},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const struct bad *b = &cases[i];
+		if (strstr(b->to, "# 10117 t")) {
+			char t[4096];
+			snprintf(t, sizeof t, "%s", variant_of(good, "  displacement: 7000 t\n", "  displacement: 10117 t\n"));
+			struct bad c = *b;
+			c.to = "[94 m^2, 94 m^2, 94 m^2, 94 m^2, 94 m^2]";
+			expect_bad_in(t, &c, i);
+		} else if (strstr(b->to, "# kg")) {
+			char t[4096];
+			snprintf(t, sizeof t, "%s", variant_of(good, "  displacement: 7000 t\n", "  displacement: 7000 kg\n"));
+			struct bad c = *b;
+			c.to = "    form: parabolic\n    midship_area: 94 m^2\n";
+			expect_bad_in(t, &c, i);
+		} else {
+			expect_bad(b, i);
+		}
+	}
+	/* a narrow hull whose sections fit its beam, with a negative GM: L/B = 12.5 names the beam */
+	char narrow[4096];
+	snprintf(narrow, sizeof narrow, "%s", variant_of(good, "  beam: 16 m\n", "  beam: 8 m\n"));
+	char t2[4096];
+	snprintf(t2, sizeof t2, "%s", variant_of(narrow, "  displacement: 7000 t\n", "  displacement: 3500 t\n"));
+	const struct bad nb = {area, "[0 m^2, 40 m^2, 47 m^2, 40 m^2, 0 m^2]", 4, 9, "particulars.beam",
+	                       "BM = I_T/V is small because the beam is small"};
+	expect_bad_in(t2, &nb, 100);
+}
+
+/* A CFD or lines-program export: 301 stations load, and hold the volume of the curve. */
+static void test_many_stations(void **state)
+{
+	(void)state;
+	static char text[32768];
+	enum { N = 301 };
+	size_t k = (size_t)snprintf(text, sizeof text, "%.*s", (int)(strstr(good, "    x:") - good), good);
+	k += (size_t)snprintf(text + k, sizeof text - k, "    x: {unit: m, values: [");
+	for (int i = 0; i < N; i++)
+		k += (size_t)snprintf(text + k, sizeof text - k, "%s%.10g", i ? ", " : "", -50.0 + 100.0 * i / (N - 1));
+	k += (size_t)snprintf(text + k, sizeof text - k, "]}\n    area: {unit: m^2, values: [");
+	/* S = 102.4 (1 - xi^2): the parabola holding 7000 t, V = (2/3) Sm L */
+	double sm = 1.5 * 7000e3 / 1025.0 / 100.0;
+	for (int i = 0; i < N; i++) {
+		double xi = -1.0 + 2.0 * i / (N - 1);
+		k += (size_t)snprintf(text + k, sizeof text - k, "%s%.10g", i ? ", " : "", 0.98 * sm * (1.0 - xi * xi));
+	}
+	snprintf(text + k, sizeof text - k, "]}\n%s", strstr(good, "rudder:"));
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	ab_error e;
+	const char *path;
+	/* 0.98 Sm: Cm = 0.98 x 102.4/96 = 1.045 would be refused; an 18 m beam makes it 0.93
+	 * (and the GM positive) */
+	if (load_text(variant_of(text, "  beam: 16 m\n", "  beam: 18 m\n"), sd, &e, &path))
+		fail_msg("%s:%d:%d: %s", e.file, e.line, e.column, e.msg);
+	assert_int_equal(sd->hull.sec.n, N);
+	struct shipdef_summary sum;
+	shipdef_summarize(sd, &sum);
+	/* PCHIP on 301 stations of a parabola: the volume to 1e-6 (the interpolation error
+	 * is O(h^3) per piece with h = L/300, Fritsch & Carlson 1980) */
+	tu_assert_rel(sum.section_volume, 0.98 * sm * 100.0 * 2.0 / 3.0, 1e-6);
+	free(sd);
+}
+
+/* A warning of ship sd: its field, position and a part of its message. */
+static void expect_warning(const struct ship_def *sd, int k, const char *field, int line, int col, const char *want)
+{
+	if (k >= sd->source.nwarnings)
+		fail_msg("warning %d of %d (%s)", k, sd->source.nwarnings, want);
+	const ab_error *w = &sd->source.warnings[k];
+	assert_int_equal(w->status, AB_OK);
+	if (strcmp(w->field, field) != 0 || w->line != line || w->column != col || !strstr(w->msg, want))
+		fail_msg("warning %d: %s:%d:%d: %s: %s; expected %s at %d:%d with \"%s\"", k, w->file, w->line, w->column,
+		         w->field, w->msg, field, line, col, want);
+}
+
+/* The defaults a planner may leave to the loader, and the plausibility warnings, each at
+ * its key (or, for a key the file lacks, at its mapping). */
+static void test_defaults_and_warnings(void **state)
+{
+	(void)state;
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	ab_error e;
+	const char *path;
+	/* a displacement in long tons (2240 lb) reads: 5120.8 LT is 5203.0 t */
+	if (load_text(variant_of(planner, "5203 t", "5120.8 LT"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	tu_assert_rel(sd->p.mass, 5120.8 * 2240.0 * 0.45359237, 1e-15);
+	/* the planner ship as it is: no warning */
+	if (load_text(planner, sd, &e, &path))
+		fail_msg("%s", e.msg);
+	assert_int_equal(sd->source.nwarnings, 0);
+	/* no kxx, no kzz: 0.40 B and 0.25 L, announced at the particulars' first key */
+	char t[4096];
+	snprintf(t, sizeof t, "%s", variant_of(planner, "  kxx: 6.1 m\n  kzz: 33.75 m\n", ""));
+	if (load_text(t, sd, &e, &path))
+		fail_msg("%s", e.msg);
+	assert_true(sd->p.kxx == 0.40 * 16.0 && sd->p.kzz == 0.25 * 135.0);
+	assert_int_equal(sd->source.nwarnings, 2);
+	expect_warning(sd, 0, "particulars.kxx", 3, 3, "kxx not given: 6.4 m = 0.40 B taken");
+	expect_warning(sd, 1, "particulars.kzz", 3, 3, "kzz not given: 33.75 m = 0.25 L taken");
+	/* a rudder of 3 m^2 is 0.44 % of L T; kzz 0.3 L is at the edge, 0.35 L beyond it */
+	if (load_text(variant_of(planner, "  area: 14 m^2\n", "  area: 3 m^2\n"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	assert_int_equal(sd->source.nwarnings, 1);
+	expect_warning(sd, 0, "rudder.area", 19, 9, "the rudder area is 0.44 % of L T");
+	if (load_text(variant_of(planner, "  kzz: 33.75 m\n", "  kzz: 47.25 m\n"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	expect_warning(sd, 0, "particulars.kzz", 10, 8, "kzz = 0.350 L");
+	/* 26 kn on 135 m is Fn 0.37 (a shaft fast enough for it) */
+	snprintf(t, sizeof t, "%s", variant_of(planner, "  speed: 18 kn\n", "  speed: 26 kn\n"));
+	if (load_text(variant_of(t, "  max_rpm: 200 rpm\n", "  max_rpm: 400 rpm\n"), sd, &e, &path))
+		fail_msg("%s", e.msg);
+	expect_warning(sd, 0, "particulars.speed", 11, 10, "Froude number 0.37 at the nominal speed");
+	/* KING GEORGE V's published Cm 1.011: taken, with a warning at the midship area */
+	if (shipfile_load(tu_src("scenarios/ships/king-george-v.yaml"), NULL, 0, true, sd, &e))
+		fail_msg("%s", e.msg);
+	assert_int_equal(sd->source.nwarnings, 1);
+	expect_warning(sd, 0, "hull.sectional_area.midship_area", 26, 51, "Cm = 1.0108: the largest section is fuller");
+	free(sd);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -585,6 +853,9 @@ int main(void)
 		cmocka_unit_test(test_offsets_errors), cmocka_unit_test(test_offsets_too_many),
 		cmocka_unit_test(test_offsets_load),   cmocka_unit_test(test_offsets_derived),
 		cmocka_unit_test(test_wigley),
+		cmocka_unit_test(test_coefficient_form), cmocka_unit_test(test_coefficient_errors),
+		cmocka_unit_test(test_plausibility),     cmocka_unit_test(test_many_stations),
+		cmocka_unit_test(test_defaults_and_warnings),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
