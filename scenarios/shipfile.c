@@ -453,6 +453,10 @@ static const schema_field rudder_fields[] = {
 	        "t_R: steering resistance deduction (slender-body model)"),
 	SF_ENUM(R, "lift_slope", lift_slope, lift_names, SHIP_LIFT_FUJII,
 	        "lift-curve slope law: Fujii 6.13 L/(L + 2.25), or Soding 2 pi L (L + 1)/(L + 2)^2"),
+	SF_INT(R, "count", count, 0, 0, 0, 2,
+	       "rudders: 1, or 2 (one in each screw's slipstream, each as this block describes); 0 (default): one per screw"),
+	SF_QTY(R, "spacing", spacing, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "twin rudders: lateral distance between the two rudder stocks (default: the shafts' spacing)"),
 };
 #undef R
 static const schema rudder_schema = SCHEMA_DEF("rudder", rudder_fields, NULL,
@@ -506,6 +510,10 @@ static const schema_field propeller_fields[] = {
 	        "can be started astern (default 0.3: a direct-reversing diesel; 1 for a plant that reverses at once)"),
 	{.key = "open_water", .type = ST_MAP, .offset = 0, .sub = &open_water_schema,
 	 .doc = "open-water table (optional)"},
+	SF_INT(PR, "count", count, 0, 1, 1, 2,
+	       "screws: 1 on the centreline, or 2 (port and starboard, each as this block describes, one shaft speed)"),
+	SF_QTY(PR, "shaft_spacing", spacing, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_LENGTH, 0,
+	       "twin screws: lateral distance between the two shafts (required with count: 2)"),
 };
 #undef PR
 static const schema propeller_schema = SCHEMA_DEF("propeller", propeller_fields, NULL,
@@ -651,6 +659,46 @@ static const char *model_name_at(size_t i)
 	return i < hf_model_count() ? hf_models[i]->name : NULL;
 }
 
+/* A field's node under the ship's node (NULL when not written there), for an error's position. */
+static const ynode *twin_key(const ynode *node, const char *key)
+{
+	const ynode *k = node ? ytree_find(node, key) : NULL;
+	return k ? k : node;
+}
+
+/* Twin screws and twin rudders: the spacing given, inside the beam, a rudder per screw, a
+ * back-end that takes them (docs/ships.md, docs/theory/propulsion.md §7). */
+static ab_status check_twin(const struct ship_def *sd, const ynode *node, const char *path, ab_error *err)
+{
+	int screws = sd->prop.count == 2 && isfinite(sd->prop.diameter) ? 2 : 1;
+	double s = sd->prop.spacing;
+	if (screws == 2 && !(s > 0.0))
+		return schema_fail(err, twin_key(node, "propeller.count"), path, "propeller.shaft_spacing",
+		                   "twin screws need their lateral distance, e.g. shaft_spacing: 10 m");
+	if (screws == 2 && !(s + sd->prop.diameter < sd->p.beam))
+		return schema_fail(err, twin_key(node, "propeller.shaft_spacing"), path, "propeller.shaft_spacing",
+		                   "%.2f m apart, screws of %.2f m do not fit within the beam of %.2f m", s,
+		                   sd->prop.diameter, sd->p.beam);
+	if (screws == 1 && s > 0.0)
+		return schema_fail(err, twin_key(node, "propeller.shaft_spacing"), path, "propeller.shaft_spacing",
+		                   "a shaft spacing needs twin screws (propeller.count: 2)");
+	if (sd->rudder.count != 0 && sd->rudder.count != screws)
+		return schema_fail(err, twin_key(node, "rudder.count"), path, "rudder.count",
+		                   "%d rudder%s behind %d screw%s: abeam models one rudder in each screw's slipstream",
+		                   sd->rudder.count, sd->rudder.count > 1 ? "s" : "", screws, screws > 1 ? "s" : "");
+	if (screws == 1 && sd->rudder.spacing > 0.0)
+		return schema_fail(err, twin_key(node, "rudder.spacing"), path, "rudder.spacing",
+		                   "a rudder spacing needs twin rudders behind twin screws");
+	if (screws == 2 && isfinite(sd->rudder.spacing) && !(sd->rudder.spacing < sd->p.beam))
+		return schema_fail(err, twin_key(node, "rudder.spacing"), path, "rudder.spacing",
+		                   "%.2f m apart, the rudders are not within the beam of %.2f m", sd->rudder.spacing,
+		                   sd->p.beam);
+	if (screws == 2 && sd->model == SHIP_MODEL_DERIVATIVE)
+		return schema_fail(err, twin_key(node, "propeller.count"), path, "propeller.count",
+		                   "twin screws need a back-end that places each screw and rudder: model slender_body or mmg");
+	return AB_OK;
+}
+
 static ab_status check_ship(void *obj, const ynode *node, const char *path, ab_error *err)
 {
 	struct ship_def *sd = obj;
@@ -674,6 +722,9 @@ static ab_status check_ship(void *obj, const ynode *node, const char *path, ab_e
 		                   "the `%s` model needs a `propeller:` (diameter, max_rpm, ...)", hm->name);
 	if (isnan(sd->rudder.area))
 		return schema_fail(err, node, path, "rudder", "missing the `rudder:` (area, ...)");
+	s = check_twin(sd, node, path, err);
+	if (s)
+		return s;
 	if (sd->hull.sec.n == 0 && sd->hull.off.n == 0 && sd->hull.form.form == SHIP_FORM_TABLE)
 		return schema_fail(err, node, path, "hull", "missing the `hull:` with its `sectional_area:` or `offsets:`");
 	return AB_OK;

@@ -7,6 +7,7 @@
 #include "hf.h"
 
 #include <math.h>
+#include <string.h>
 
 const struct hf_model *const hf_models[] = {&hf_deriv_model, &hf_slender_model, &hf_mmg_model, NULL};
 
@@ -28,6 +29,35 @@ void hf_drive_init(struct hf_drive *d, const struct ship_def *sd)
 	double cv = resist_cv(&d->res, sd->p.speed);
 	d->w = isfinite(sd->prop.wake) ? sd->prop.wake : prop_holtrop_wake(sd, cv, d->res.wetted);
 	d->t = isfinite(sd->prop.thrust_deduction) ? sd->prop.thrust_deduction : prop_holtrop_thrust_deduction(sd);
+	d->beta_w = prop_windmill_beta(&d->curve);
+}
+
+void hf_units_init(struct hf_units *u, const struct ship_def *sd)
+{
+	memset(u, 0, sizeof *u);
+	u->screws = sd->prop.count == 2 ? 2 : 1;
+	if (u->screws == 2) {
+		double sr = sd->rudder.spacing > 0.0 ? sd->rudder.spacing : sd->prop.spacing;
+		u->yp[HF_PORT] = 0.5 * sd->prop.spacing;
+		u->yp[HF_STARBOARD] = -0.5 * sd->prop.spacing;
+		u->yr[HF_PORT] = 0.5 * sr;
+		u->yr[HF_STARBOARD] = -0.5 * sr;
+	}
+}
+
+double hf_screw(const struct hf_input *in, const struct hf_units *un, int k, double w, double beta_w, double d,
+                double *uk)
+{
+	/* the shaft's axial speed in a turn: u - r y (docs/theory/propulsion.md eq. 26) */
+	*uk = un->screws == 2 ? in->u - in->r * un->yp[k] : in->u;
+	if (in->trail & (1u << k))
+		return prop_windmill_rpm(beta_w, d, *uk * (1.0 - w));
+	return in->n;
+}
+
+double hf_rudder_angle(const struct hf_input *in, int k)
+{
+	return in->held & (1u << k) ? in->delta_held : in->delta;
 }
 
 double hf_drive_thrust(const struct hf_drive *d, double u, double n, double *ct)
@@ -66,7 +96,7 @@ static void diff(const struct hf_model *m, const void *ws, const struct hf_input
 void hf_linear_derivatives(const struct hf_model *m, const void *ws, double u, double n, double L, double rho,
                            struct hf_linear *o)
 {
-	struct hf_input base = {u, 0.0, 0.0, 0.0, n};
+	struct hf_input base = {.u = u, .v = 0.0, .r = 0.0, .delta = 0.0, .n = n};
 	double q = 0.5 * rho * L * L;
 	double dY, dN;
 	/* steps small against the states' scales, large against round-off: v' and r' ~ 1e-5 */

@@ -26,7 +26,15 @@ struct hf_input {
 	double r;      /* [rad/s] yaw rate, + counter-clockwise */
 	double delta;  /* [rad] rudder angle, + turns to starboard */
 	double n;      /* [1/s] shaft speed (rev/s) */
+	/* Twin screws and rudders (index 0 port, 1 starboard); all 0: every unit healthy. */
+	unsigned trail;    /* [-] bit k: screw k's shaft is lost and trails (windmills), not at n */
+	unsigned held;     /* [-] bit k: rudder k is held at delta_held, not at delta */
+	unsigned gone;     /* [-] bit k: rudder k is lost (gives no force) */
+	double delta_held; /* [rad] angle of a held rudder, + turns to starboard */
 };
+
+#define HF_PORT 0      /* index of the port screw and rudder of a twin-screw ship */
+#define HF_STARBOARD 1 /* index of the starboard ones */
 
 /* What it gives. Lateral forces by origin, for the heeling moment and the records. */
 struct hf_output {
@@ -95,7 +103,27 @@ struct hf_drive {
 	double t;                /* [-] thrust deduction */
 	double rho;              /* [kg/m^3] */
 	double km;               /* [-] Brix slipstream factor */
+	double beta_w;           /* [rad] windmilling pitch angle of a trailing shaft (prop_windmill_beta) */
 };
+
+/* The twin units of a ship, for the back-ends that place each screw and rudder: count and
+ * y of the screws and of the rudders (+ to port; index HF_PORT, HF_STARBOARD). */
+struct hf_units {
+	int screws;      /* [-] 1 or 2 */
+	double yp[2];    /* [m] screws' y, ship axes */
+	double yr[2];    /* [m] rudders' y, ship axes */
+};
+void hf_units_init(struct hf_units *u, const struct ship_def *sd);
+
+/* Screw k of the input: the surge speed at its shaft u - r y_k [m/s] (*uk), and its shaft
+ * speed [1/s]: the ordered n, or, when its shaft is lost (in->trail), the windmilling
+ * speed of the axial inflow uk (1 - w) at beta_w [rad] (prop_windmill_rpm, diameter d [m]).
+ * docs/theory/propulsion.md eq. 26-27. */
+double hf_screw(const struct hf_input *in, const struct hf_units *un, int k, double w, double beta_w, double d,
+                double *uk);
+
+/* Rudder k's angle [rad] for the input: delta, or delta_held when that rudder is held. */
+double hf_rudder_angle(const struct hf_input *in, int k);
 
 /* Fills the drive of a ship; wake and thrust deduction from Holtrop (1984) at the
  * nominal speed where the ship file leaves them out. */

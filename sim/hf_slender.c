@@ -33,6 +33,7 @@ struct slender_ws {
 	struct rudder_params rud; /* the seed's rudder: stall, eta <= 1, no braking slipstream */
 	double xr, ah, xh, tr;    /* [m], [-], [m], [-] rudder x, a_H, x_H, t_R */
 	struct hf_drive drive;
+	struct hf_units un;       /* one screw and rudder, or twin ones at their y */
 };
 
 static double strip_draft(const struct ship_def *sd, double x)
@@ -142,6 +143,7 @@ static ab_status slender_init(void *wsp, const struct ship_def *sd, ab_error *er
 	w->ah = ru->a_h;
 	w->xh = ru->x_h;
 	w->tr = ru->t_r;
+	hf_units_init(&w->un, sd);
 	return AB_OK;
 }
 
@@ -157,18 +159,58 @@ static void slender_mass(const void *wsp, double M[3][3])
 
 /* Rudder in the slipstream, MMG form (Yasukawa & Yoshimura 2015 eq. 15-22) with the
  * geometric cross-flow at the rudder times the flow-rectification factor; the one rudder
- * model of rudder.h. */
-static void rudder_forces(const struct slender_ws *w, const struct hf_input *in, double ct, double *X, double *Y,
-                          double *N, double *alpha)
+ * model of rudder.h. u: the surge speed at its screw's shaft, delta: its angle. */
+static void rudder_forces(const struct slender_ws *w, const struct hf_input *in, double u, double delta, double ct,
+                          double *X, double *Y, double *N, double *alpha)
 {
-	double va = in->u * (1.0 - w->drive.w);
+	double va = u * (1.0 - w->drive.w);
 	double ur = rudder_inflow(&w->rud, va, ct);
 	double vl = in->v + w->xr * in->r;
 	double vr = rudder_flow_straightening(&w->rud, vl) * vl;
-	double fn = rudder_force_either_way(&w->rud, w->rho, in->delta, ur, vr, alpha);
-	*X = -(1.0 - w->tr) * fn * sin(in->delta);
-	*Y = (1.0 + w->ah) * fn * cos(in->delta);
-	*N = (w->xr + w->ah * w->xh) * fn * cos(in->delta);
+	double fn = rudder_force_either_way(&w->rud, w->rho, delta, ur, vr, alpha);
+	*X = -(1.0 - w->tr) * fn * sin(delta);
+	*Y = (1.0 + w->ah) * fn * cos(delta);
+	*N = (w->xr + w->ah * w->xh) * fn * cos(delta);
+}
+
+/* The screws and the rudders in their slipstreams: thrust T [N], the torque of a driven
+ * screw [N m], the rudders' forces X, Y, N and the moment of the screws' thrust about
+ * midship; one screw and rudder on the centreline, or each twin unit at its y
+ * (docs/theory/propulsion.md eq. 26-28). */
+static void units(const struct slender_ws *w, const struct hf_input *in, struct hf_output *out, double *Xr,
+                  double *Yr, double *Nr, double *Np)
+{
+	double ct;
+	if (w->un.screws == 1) {
+		out->thrust = hf_drive_thrust(&w->drive, in->u, in->n, &ct);
+		out->torque = hf_drive_torque(&w->drive, in->u, in->n);
+		rudder_forces(w, in, in->u, in->delta, ct, Xr, Yr, Nr, &out->alpha_rudder);
+		*Np = 0.0;
+		return;
+	}
+	int driven = 0;
+	*Xr = *Yr = *Nr = *Np = 0.0;
+	for (int k = 0; k < 2; k++) {
+		double uk, nk = hf_screw(in, &w->un, k, w->drive.w, w->drive.beta_w, w->drive.d, &uk);
+		double tk = hf_drive_thrust(&w->drive, uk, nk, &ct);
+		out->thrust += tk;
+		/* a thrust T at y turns the ship by -y T (N = x Y - y X) */
+		*Np -= w->un.yp[k] * (1.0 - w->drive.t) * tk;
+		if (!(in->trail & (1u << k))) {
+			out->torque += hf_drive_torque(&w->drive, uk, nk);
+			driven++;
+		}
+		if (in->gone & (1u << k))
+			continue;
+		double x, y, n, a;
+		rudder_forces(w, in, uk, hf_rudder_angle(in, k), ct, &x, &y, &n, &a);
+		*Xr += x;
+		*Yr += y;
+		*Nr += n - w->un.yr[k] * x;
+		if (!(in->held & (1u << k)))
+			out->alpha_rudder = a;
+	}
+	out->torque /= driven > 0 ? driven : 1;
 }
 
 /* Soding 1982 / Skejic & Faltinsen 2008 strip theory; docs/theory/maneuvering.md eq. 12-16 */
@@ -185,13 +227,10 @@ static void slender_forces(const void *wsp, const struct hf_input *in, struct hf
 		Yh += f;
 		Nh += f * w->xs[i];
 	}
-	double ct;
 	memset(out, 0, sizeof *out);
-	out->thrust = hf_drive_thrust(&w->drive, u, in->n, &ct);
-	out->torque = hf_drive_torque(&w->drive, u, in->n);
+	double Xr, Yr, Nr, Np;
+	units(w, in, out, &Xr, &Yr, &Nr, &Np);
 	out->resistance = resist_total(&w->drive.res, u);
-	double Xr, Yr, Nr;
-	rudder_forces(w, in, ct, &Xr, &Yr, &Nr, &out->alpha_rudder);
 	double Xa = w->ctn * (w->my * v * r + w->myx * r * r);
 	double Xrb = w->mass * (v * r + w->xg * r * r);
 	out->X = (1.0 - w->drive.t) * out->thrust - out->resistance + Xr + Xa + Xrb;
@@ -201,6 +240,8 @@ static void slender_forces(const void *wsp, const struct hf_input *in, struct hf
 	 * Fossen's C_A(nu); docs/theory/maneuvering.md eq. 14a */
 	out->Y = Yh + Yr - (w->mass + w->mx) * u * r;
 	out->N = Nh + Nr - w->mass * w->xg * u * r + w->mx * u * v;
+	if (w->un.screws == 2)
+		out->N += Np;
 }
 
 static int slender_uses_rpm(const void *ws)

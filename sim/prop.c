@@ -441,8 +441,49 @@ double prop_thrust(const struct prop_curve *c, double rho, double d, double n, d
 	return ct * AB_PI / 8.0 * rho * d * d * v2;
 }
 
+double prop_windmill_beta(const struct prop_curve *c)
+{
+	/* bisection on CQ*(beta) between zero thrust (CQ* > 0: the screw still takes torque)
+	 * and the locked screw at 90 deg; docs/theory/propulsion.md eq. 27 */
+	double lo = c->beta0, hi = 0.5 * AB_PI, ct, cq;
+	prop_fq(c, hi, &ct, &cq);
+	if (!(cq < 0.0))
+		return hi;
+	prop_fq(c, lo, &ct, &cq);
+	if (!(cq > 0.0))
+		return lo;
+	for (int it = 0; it < 60; it++) {
+		double mid = 0.5 * (lo + hi);
+		prop_fq(c, mid, &ct, &cq);
+		if (cq > 0.0)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return 0.5 * (lo + hi);
+}
+
+double prop_windmill_rpm(double beta_w, double d, double va)
+{
+	/* beta = atan2(va, 0.7 pi n D) held at beta_w: n = va / (0.7 pi D tan beta_w); eq. 27 */
+	if (!(va > 0.0) || !(beta_w < 0.5 * AB_PI))
+		return 0.0;
+	return va / (0.7 * AB_PI * d * tan(beta_w));
+}
+
+/* Holtrop 1984, twin screws: w and t from CB, CV and D/sqrt(BT); docs/theory/propulsion.md eq. 5b, 6b */
+static double holtrop_twin(const struct ship_def *sd, double cv, int wake)
+{
+	const struct ship_particulars *p = &sd->p;
+	double cb = (p->mass / p->rho) / (p->lpp * p->beam * p->draft);
+	double dbt = sd->prop.diameter / sqrt(p->beam * p->draft);
+	return wake ? 0.3095 * cb + 10.0 * cv * cb - 0.23 * dbt : 0.325 * cb - 0.1885 * dbt;
+}
+
 double prop_holtrop_wake(const struct ship_def *sd, double cv, double wetted)
 {
+	if (sd->prop.count == 2)
+		return holtrop_twin(sd, cv, 1);
 	/* Holtrop 1984, single screw; docs/theory/propulsion.md eq. 5 */
 	const struct ship_particulars *p = &sd->p;
 	const struct ship_resistance *r = &sd->res;
@@ -463,6 +504,8 @@ double prop_holtrop_wake(const struct ship_def *sd, double cv, double wetted)
 
 double prop_holtrop_thrust_deduction(const struct ship_def *sd)
 {
+	if (sd->prop.count == 2)
+		return holtrop_twin(sd, 0.0, 0);
 	/* Holtrop 1984, single screw; docs/theory/propulsion.md eq. 6 (sqrt(BT)/D, D the
 	 * propeller diameter) */
 	const struct ship_particulars *p = &sd->p;

@@ -65,9 +65,21 @@ void prop_fq_series(const struct prop_curve *c, double beta, double *ct, double 
  * through n = 0 and va = 0. q may be NULL. */
 double prop_thrust(const struct prop_curve *c, double rho, double d, double n, double va, double *q);
 
+/* The hydrodynamic pitch angle [rad] at which a screw of curve c takes no torque
+ * (CQ*(beta) = 0 between the zero-thrust angle beta0 and 90 deg): a lost shaft trailing
+ * free (declutched, friction neglected) windmills there. 90 deg (the screw stands still)
+ * when the curve has no such angle. docs/theory/propulsion.md eq. 27. */
+double prop_windmill_beta(const struct prop_curve *c);
+
+/* Shaft speed [1/s] of a screw of diameter d [m] windmilling at beta_w [rad] in the axial
+ * inflow va [m/s]: va / (0.7 pi d tan beta_w); 0 for va <= 0 (no inflow from ahead: the
+ * trailing screw is taken as standing) or beta_w = 90 deg. docs/theory/propulsion.md eq. 27. */
+double prop_windmill_rpm(double beta_w, double d, double va);
+
 /* Holtrop (1984) single-screw wake fraction and thrust deduction (docs/theory/
  * propulsion.md §3). cv: the viscous resistance coefficient (1 + k1) CF + CA at the
- * speed the wake is wanted for; wetted: the wetted surface [m^2]. */
+ * speed the wake is wanted for; wetted: the wetted surface [m^2]. With twin screws
+ * (sd->prop.count 2) Holtrop's twin-screw formulas, from CB, CV and D/sqrt(BT). */
 double prop_holtrop_wake(const struct ship_def *sd, double cv, double wetted);
 double prop_holtrop_thrust_deduction(const struct ship_def *sd);
 

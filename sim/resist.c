@@ -39,8 +39,8 @@ static void holtrop_init(struct resist_hull *h, const struct ship_def *sd)
 	h->lambda = L / B < 12.0 ? 1.446 * cp - 0.03 * L / B : 1.446 * cp - 0.36;
 	double c4 = fmin(T / L, 0.04);
 	h->ca = 0.006 * pow(L + 100.0, -0.16) - 0.00205 + 0.003 * sqrt(L / 7.5) * pow(cb, 4) * (0.04 - c4);
-	/* rudder, both sides wetted, with its form factor 1 + k2 */
-	h->app = isfinite(sd->rudder.area) ? 2.0 * sd->rudder.area * r->k_app : 0.0;
+	/* rudder (each of twin ones), both sides wetted, with its form factor 1 + k2 */
+	h->app = isfinite(sd->rudder.area) ? 2.0 * sd->rudder.area * (sd->rudder.count == 2 ? 2.0 : 1.0) * r->k_app : 0.0;
 }
 
 void resist_init(struct resist_hull *h, const struct ship_def *sd)

@@ -74,7 +74,7 @@ static void init_astern(struct ship_model *m, const struct ship_def *sd)
 	double n0 = ship_steady_rpm(m, m->speed);
 	if (!(n0 > 0.0))
 		return;
-	struct hf_input in = {m->speed, 0.0, 0.0, 0.0, n0};
+	struct hf_input in = {.u = m->speed, .v = 0.0, .r = 0.0, .delta = 0.0, .n = n0};
 	struct hf_output f;
 	m->hf->forces(m->ws, &in, &f);
 	m->q_astern = fabs(f.torque) * (m->n_max / n0) * (m->n_max / n0) * cbrt(p * p);
@@ -182,7 +182,8 @@ static double shaft_rate(const struct ship_model *m, double n, const struct ship
 void ship_derivs(const struct ship_model *m, const double *x, const struct ship_orders *o, const struct ship_ext *e,
                  double *dx, struct hf_output *fo)
 {
-	struct hf_input in = {x[SX_U], x[SX_V], x[SX_R], x[SX_DELTA], x[SX_N]};
+	struct hf_input in = {.u = x[SX_U], .v = x[SX_V], .r = x[SX_R], .delta = x[SX_DELTA], .n = x[SX_N],
+	                      .trail = o->trail, .held = o->held, .gone = o->gone, .delta_held = o->delta_held};
 	struct hf_output f;
 	m->hf->forces(m->ws, &in, &f);
 	double X = f.X, Y = f.Y, N = f.N;
@@ -228,7 +229,7 @@ void ship_initial_state(double *x, double x0, double y0, double psi, double u, d
 
 static void trim_residual(const struct ship_model *m, double u, const double z[3], double res[3])
 {
-	struct hf_input in = {u, z[0], 0.0, z[1], z[2]};
+	struct hf_input in = {.u = u, .v = z[0], .r = 0.0, .delta = z[1], .n = z[2]};
 	struct hf_output f;
 	m->hf->forces(m->ws, &in, &f);
 	/* scaled to order one: forces by the rudder's scale m U^2 / L */

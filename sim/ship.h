@@ -76,6 +76,10 @@ struct ship_orders {
 	                  * reversal speed, then driven to -n_astern; engine_off wins */
 	double rate_scale; /* [-] the steering gear's rate limit times this (hand steering); 0: 1 */
 	double psi_ref;    /* [rad] the heading the law steers for (earth, ccw), for the records; NaN: none */
+	unsigned trail;    /* [-] twin screws: bit k (HF_PORT, HF_STARBOARD): that shaft is lost and trails */
+	unsigned held;     /* [-] twin rudders: bit k: that rudder is held at delta_held (the other follows delta) */
+	unsigned gone;     /* [-] twin rudders: bit k: that rudder is lost */
+	double delta_held; /* [rad] the held rudder's angle */
 };
 
 /* Loads from outside the ship about midship, ship axes, acting at half draft. */

@@ -226,6 +226,15 @@ static void complete_appendages(struct ship_def *sd)
 	/* typical clearance: screw about 0.7 D forward of the rudder stock (KVLCC2: 0.02 L) */
 	if (isnan(pr->x) && isfinite(pr->diameter))
 		pr->x = ru->x + 0.7 * pr->diameter;
+	/* twin screws: a rudder behind each, at the shafts' spacing unless given */
+	if (pr->count != 2 || !isfinite(pr->diameter)) {
+		pr->count = 1;
+		pr->spacing = 0.0;
+	}
+	if (ru->count == 0)
+		ru->count = pr->count;
+	if (isnan(ru->spacing))
+		ru->spacing = pr->spacing;
 }
 
 ab_status shipdef_complete(struct ship_def *sd, ab_error *err)

@@ -84,6 +84,8 @@ struct ship_rudder {
 	double x_h;           /* [m] x where that hull force acts; NaN: -0.45 lpp */
 	double t_r;           /* [-] steering resistance deduction */
 	int lift_slope;       /* enum ship_lift_slope */
+	int count;            /* [-] rudders: 1, or 2 (one behind each screw of a twin-screw ship); 0: one per screw */
+	double spacing;       /* [m] lateral distance between the two rudder stocks (y = +-spacing/2); NaN: the shafts' */
 };
 
 /* Propeller, engine and speed control. */
@@ -101,6 +103,8 @@ struct ship_propeller {
 	double time_constant; /* [s] first-order lag of the shaft speed behind its order */
 	double astern_power;  /* [-] power available astern as a fraction of ahead (full astern: max rpm times its cube root) */
 	double astern_reversal; /* [-] shaft speed, fraction of the max rpm, below which the engine can be started astern */
+	int count;            /* [-] screws: 1 on the centreline, or 2 (port and starboard, each as this block describes) */
+	double spacing;       /* [m] lateral distance between the two shafts (y = +-spacing/2); twin screws only */
 	size_t nj;            /* rows of an open-water table; 0: B-series polynomials */
 	double j[SHIPDEF_MAX_TABLE];  /* [-] advance ratio */
 	size_t nkt, nkq;              /* entries of kt and kq (must equal nj) */

@@ -309,6 +309,28 @@ void tu_law(struct world_ship_cfg *s, const struct ctl_law *law)
 	s->law = law;
 }
 
+struct ship_def *tu_ship(const char *rel, const struct shipfile_set *sets, size_t nsets)
+{
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	ab_error e;
+	if (!sd || shipfile_load(tu_src(rel), sets, nsets, false, sd, &e))
+		fail_msg("%s: %s", rel, sd ? e.msg : "out of memory");
+	return sd;
+}
+
+struct maneuver_result tu_maneuver(const struct ship_def *sd, int kind, double rudder, double check, double speed,
+                                   double duration, double dt)
+{
+	struct maneuver_spec m = {kind, rudder, check, speed, duration, dt, 0.0};
+	trace *tr = trace_create();
+	struct maneuver_result r;
+	ab_error e;
+	if (maneuver_run(sd, &m, tr, &r, &e))
+		fail_msg("%s", e.msg);
+	trace_destroy(tr);
+	return r;
+}
+
 trace *tu_world_run(const struct world_config *cfg, double *v0, double *delta0)
 {
 	ab_error e;

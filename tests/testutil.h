@@ -14,6 +14,7 @@
 
 #include "scenarios/shipfile.h"
 #include "sim/ctl.h"
+#include "sim/maneuver.h"
 #include "sim/nt.h"
 #include "sim/trace.h"
 #include "sim/world.h"
@@ -102,6 +103,16 @@ void tu_law(struct world_ship_cfg *s, const struct ctl_law *law);
 /* Runs cfg to its end and returns the trace, failing the test if the world cannot be
  * made or the run fails. v0, delta0 (may be NULL): ship 0's starting trim. */
 trace *tu_world_run(const struct world_config *cfg, double *v0, double *delta0);
+
+/* Runs the standard maneuver of kind (enum ctl_program_kind) with rudder and check [rad]
+ * at speed [m/s] (NaN: nominal) for duration [s], sampled every dt [s], and returns its
+ * measures, failing the test when it cannot run. */
+struct maneuver_result tu_maneuver(const struct ship_def *sd, int kind, double rudder, double check, double speed,
+                                   double duration, double dt);
+
+/* The ship file rel (below the source tree) with the overrides sets, calloc'ed; fails the
+ * test when it does not load. */
+struct ship_def *tu_ship(const char *rel, const struct shipfile_set *sets, size_t nsets);
 
 /* ---- near-equality -------------------------------------------------------------------
  * tu_assert_near(got, want, tol) passes when |got - want| <= tol; tu_assert_rel(got,

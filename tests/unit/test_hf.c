@@ -70,7 +70,7 @@ static void check_backend(const struct hf_model *hf, int model)
 	for (int k = 0; k < 200; k++) {
 		double v = U * (0.3 * rand() / RAND_MAX - 0.15), r = U / sd->p.lpp * (0.8 * rand() / RAND_MAX - 0.4);
 		double d = 0.6 * rand() / RAND_MAX - 0.3;
-		struct hf_input a = {U, v, r, d, n}, b = {U, -v, -r, -d, n};
+		struct hf_input a = {.u = U, .v = v, .r = r, .delta = d, .n = n}, b = {.u = U, .v = -v, .r = -r, .delta = -d, .n = n};
 		struct hf_output fa, fb;
 		hf->forces(m->ws, &a, &fa);
 		hf->forces(m->ws, &b, &fb);
@@ -84,7 +84,7 @@ static void check_backend(const struct hf_model *hf, int model)
 			fail_msg("%s: not mirror-symmetric at v %g r %g delta %g", hf->name, v, r, d);
 	}
 	/* straight ahead with the shaft stopped the ship is resisted */
-	struct hf_input stop = {U, 0, 0, 0, 0};
+	struct hf_input stop = {.u = U, .v = 0, .r = 0, .delta = 0, .n = 0};
 	struct hf_output fs;
 	hf->forces(m->ws, &stop, &fs);
 	assert_true(fs.X < 0.0);

@@ -139,7 +139,7 @@ static void test_hand_computed_force(void **state)
 	 * (the set's Y0 = -4e-5 to starboard is +4e-5 to port; N0 = +3e-5 clockwise is -3e-5
 	 * counter-clockwise). With v = 0.1 U and u = u0: U = u0 / sqrt(1 - 0.01). */
 	double U = U0_M / sqrt(1.0 - 0.01);
-	struct hf_input in = {U0_M, 0.1 * U, 0.0, 0.0, 0.0};
+	struct hf_input in = {.u = U0_M, .v = 0.1 * U, .r = 0.0, .delta = 0.0, .n = 0.0};
 	struct hf_output f;
 	sm->hf->forces(sm->ws, &in, &f);
 	double q = 0.5 * 1025.0 * L_M * L_M * U * U;

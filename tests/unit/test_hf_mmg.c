@@ -39,7 +39,7 @@ static void test_symmetric_when_coefficients_are(void **state)
 	double U = sd->p.speed, n = 12.0;
 	for (int k = 0; k < 50; k++) {
 		double v = 0.2 * U * (k / 49.0 - 0.5), r = 0.4 * U / 7 * (0.5 - k / 49.0), d = 0.5 * (k % 7 - 3) / 3.0;
-		struct hf_input a = {U, v, r, d, n}, b = {U, -v, -r, -d, n};
+		struct hf_input a = {.u = U, .v = v, .r = r, .delta = d, .n = n}, b = {.u = U, .v = -v, .r = -r, .delta = -d, .n = n};
 		struct hf_output fa, fb;
 		m->hf->forces(m->ws, &a, &fa);
 		m->hf->forces(m->ws, &b, &fb);
@@ -63,7 +63,7 @@ static void test_sides_differ(void **state)
 	 * MMG's axes beta_R > 0, so gamma_pos = 0.640 straightens the flow at the rudder;
 	 * the mirrored port turn uses gamma_neg = 0.395: the rudder sees less cross-flow
 	 * there and keeps more angle of attack */
-	struct hf_input stb = {U, 0.05 * U, -0.4 * U / 7, 0, 12}, prt = {U, -0.05 * U, 0.4 * U / 7, 0, 12};
+	struct hf_input stb = {.u = U, .v = 0.05 * U, .r = -0.4 * U / 7, .delta = 0, .n = 12}, prt = {.u = U, .v = -0.05 * U, .r = 0.4 * U / 7, .delta = 0, .n = 12};
 	struct hf_output fs, fp;
 	m->hf->forces(m->ws, &stb, &fs);
 	m->hf->forces(m->ws, &prt, &fp);
@@ -99,21 +99,23 @@ static void test_thrust_as_shaft_stops(void **state)
 	double U = sd->p.speed, prev = 0;
 	for (int k = 0; k <= 100; k++) {
 		double n = 12.0 * (1.0 - k / 100.0);
-		struct hf_input in = {U, 0, 0, 0, n};
+		struct hf_input in = {.u = U, .v = 0, .r = 0, .delta = 0, .n = n};
 		struct hf_output f;
 		m->hf->forces(m->ws, &in, &f);
 		assert_true(isfinite(f.thrust) && isfinite(f.X));
-		/* falls as the shaft slows, down to the parabola's vertex in n D = -k1 u_P/(2 k0)
-		 * (about 1.5 rps here); below it the quadratic KT fit lets the drag of the
-		 * dragging screw ease slightly: a property of the published fit at J >> 1 */
-		if (k > 0 && n * 0.216 > -sd->mmg.k1 * U * (1 - sd->mmg.wP0) / (2 * sd->mmg.k0))
+		/* falls as the shaft slows while the screw still drives: the quadratic KT up to
+		 * zero thrust, then the four-quadrant series blended on (docs/theory/propulsion.md
+		 * eq. 29); the dragging screw's thrust near n = 0 follows the series' ripple */
+		if (k > 0 && prev > 0.0)
 			assert_true(f.thrust < prev);
 		prev = f.thrust;
 	}
-	/* at n = 0 the quadratic KT gives rho D^2 k2 (u (1 - wP))^2 < 0: a dragging screw */
+	/* at n = 0 the locked screw of the series the file's B4-55 P/D 1.0 maps on: CT*(90 deg)
+	 * = -0.5795 (Tabaczek & Bugalski 2014, Table 1, four decimals: half a unit of the last
+	 * is the tolerance) */
 	double up = U * (1 - sd->mmg.wP0);
-	double want = sd->p.rho * 0.216 * 0.216 * sd->mmg.k2 * up * up;
-	if (fabs(prev - want) > 1e-12 * fabs(want))
+	double want = -0.5795 * AB_PI / 8.0 * sd->p.rho * 0.216 * 0.216 * up * up;
+	if (fabs(prev - want) > 0.00005 / 0.5795 * fabs(want))
 		fail_msg("thrust at n = 0: %.17g, expected %.17g", prev, want);
 	free(m);
 	free(sd);

@@ -97,7 +97,7 @@ static void test_munk_terms(void **state)
 	assert_int_equal(ship_model_init(a, sd, &e), AB_OK);
 	sd->slender.xudot = 0.08;
 	assert_int_equal(ship_model_init(b, sd, &e), AB_OK);
-	struct hf_input in = {7.0, 0.4, -0.006, 0.2, 1.1};
+	struct hf_input in = {.u = 7.0, .v = 0.4, .r = -0.006, .delta = 0.2, .n = 1.1};
 	struct hf_output fa, fb;
 	a->hf->forces(a->ws, &in, &fa);
 	b->hf->forces(b->ws, &in, &fb);
@@ -147,13 +147,7 @@ static void test_effective_aspect_ratio(void **state)
 static double tactical(int model, int stern)
 {
 	struct ship_def *sd = mariner(model, stern);
-	struct maneuver_spec ms = {CTL_PROG_TURN, 35 * AB_DEG, 0, AB_NAN, 600, 1, 0};
-	trace *tr = trace_create();
-	struct maneuver_result r;
-	ab_error e;
-	if (maneuver_run(sd, &ms, tr, &r, &e))
-		fail_msg("%s", e.msg);
-	trace_destroy(tr);
+	struct maneuver_result r = tu_maneuver(sd, CTL_PROG_TURN, 35 * AB_DEG, 0, AB_NAN, 600, 1);
 	free(sd);
 	return r.turning.tactical_diameter;
 }

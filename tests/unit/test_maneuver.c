@@ -19,24 +19,13 @@
 
 static struct ship_def *load(const char *rel, const struct shipfile_set *sets, size_t nsets)
 {
-	struct ship_def *sd = calloc(1, sizeof *sd);
-	ab_error e;
-	if (shipfile_load(tu_src(rel), sets, nsets, false, sd, &e))
-		fail_msg("%s: %s", rel, e.msg);
-	return sd;
+	return tu_ship(rel, sets, nsets);
 }
 
 static struct maneuver_result run(const struct ship_def *sd, int kind, double rudder, double check, double speed,
                                   double duration)
 {
-	struct maneuver_spec m = {kind, rudder, check, speed, duration, 1.0, 0.0};
-	trace *tr = trace_create();
-	struct maneuver_result r;
-	ab_error e;
-	if (maneuver_run(sd, &m, tr, &r, &e))
-		fail_msg("%s", e.msg);
-	trace_destroy(tr);
-	return r;
+	return tu_maneuver(sd, kind, rudder, check, speed, duration, 1.0);
 }
 
 static void test_steady_turn_diameter(void **state)

@@ -43,14 +43,7 @@ static struct ship_def *kvlcc2(double rudder_rate_deg)
 static struct maneuver_result run(const struct ship_def *sd, int kind, double rudder_deg, double check_deg)
 {
 	/* 150 s of model time (1000 s full scale): past 360 deg in a turn, 5 swings in a zigzag */
-	struct maneuver_spec m = {kind, rudder_deg * AB_DEG, check_deg * AB_DEG, AB_NAN, 150.0, 0.05, 0.0};
-	trace *tr = trace_create();
-	struct maneuver_result r;
-	ab_error e;
-	if (maneuver_run(sd, &m, tr, &r, &e))
-		fail_msg("%s", e.msg);
-	trace_destroy(tr);
-	return r;
+	return tu_maneuver(sd, kind, rudder_deg * AB_DEG, check_deg * AB_DEG, AB_NAN, 150.0, 0.05);
 }
 
 static void near(double got, double want, double rel, const char *what)
