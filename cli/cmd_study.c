@@ -56,8 +56,10 @@ static const char study_help[] =
 	"  --vary PATH=FROM:TO[:START]  a design variable and its bounds, with units (repeatable)\n"
 	"  --margin LENGTH        least hull-to-hull clearance in every case\n"
 	"  --reaction-time TIME   after a failure the clearance keeps the margin this long\n"
-	"  --failure SHIP:KIND[:FROM:TO]  a failure at any instant of a window (repeatable;\n"
-	"                         KIND rudder_jam, hard_over, engine_loss, gyro_fault, helm_delay)\n"
+	"  --failure SHIP:KIND[:FROM:TO][:SIDE]  a failure at any instant of a window (repeatable;\n"
+	"                         KIND rudder_jam, hard_over, engine_loss, gyro_fault, helm_delay,\n"
+	"                         and for twin screws and rudders shaft_loss, one_rudder_jam,\n"
+	"                         rudder_loss; SIDE a hard over's, or which of the two: port|starboard)\n"
 	"  --max-evals N, --max-time TIME, --starts N, --seed N   the search's budget and starts\n"
 	"  -o, --output DIR       output folder (an existing non-empty one needs --force)\n"
 	"  --set PATH=VALUE       override any field of the scenario, its ships or its study\n"
@@ -207,23 +209,29 @@ static int vary_set(const struct sopts *o, char *buf, size_t n)
 	return 0;
 }
 
-/* --failure SHIP:KIND[:FROM:TO] -> study.failures=[{ship: "A", kind: "hard_over", ...}] */
+/* --failure SHIP:KIND[:FROM:TO][:SIDE] -> study.failures=[{ship: "A", kind: "hard_over", ...}] */
 static int failure_set(const struct sopts *o, char *buf, size_t n)
 {
 	ab_strlcpy(buf, "[", n);
 	for (int i = 0; i < o->nfailure; i++) {
-		const char *part[5];
-		size_t len[5];
-		int k = split(o->failure[i], ':', part, len, 5);
-		if ((k != 2 && k != 4) || len[0] == 0 || len[1] == 0)
-			return cli_usage_error("study", "--failure %s: give SHIP:KIND or SHIP:KIND:FROM:TO (e.g. --failure "
-			                                "A:hard_over:1000s:3000s)",
+		const char *part[6];
+		size_t len[6];
+		int k = split(o->failure[i], ':', part, len, 6);
+		if (k < 2 || k > 5 || len[0] == 0 || len[1] == 0)
+			return cli_usage_error("study", "--failure %s: give SHIP:KIND or SHIP:KIND:FROM:TO, and :SIDE for a "
+			                                "side (e.g. --failure A:hard_over:1000s:3000s, "
+			                                "--failure A:shaft_loss:starboard)",
 			                       o->failure[i]);
 		static const char *const keys[4] = {"{ship: ", ", kind: ", ", from: ", ", to: "};
+		int side = k % 2; /* 3 or 5 parts: the last is the side */
 		append(buf, n, i ? ", " : "");
-		for (int j = 0; j < k; j++) {
+		for (int j = 0; j < k - side; j++) {
 			append(buf, n, keys[j]);
 			yaml_quoted(buf, n, part[j], len[j]);
+		}
+		if (side) {
+			append(buf, n, ", side: ");
+			yaml_quoted(buf, n, part[k - 1], len[k - 1]);
 		}
 		append(buf, n, "}");
 	}

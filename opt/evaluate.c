@@ -151,6 +151,19 @@ static void set_failure(struct scenario *sc, int i, const struct study_window *w
 	case FAILURE_ENGINE: f->engine_loss_time = t; break;
 	case FAILURE_GYRO: f->gyro_fault_time = t; break;
 	case FAILURE_HELM: f->helm_delay_time = t; break; /* the delay is the ship's own (checked) */
+	case FAILURE_SHAFT:
+		f->shaft_loss_time = t;
+		f->shaft_loss_which = w->side == CTL_SIDE_PORT ? 0 : 1; /* checked: port or starboard */
+		break;
+	case FAILURE_ONE_JAM:
+		f->one_rudder_jam_time = t;
+		f->one_rudder_jam_which = w->side == CTL_SIDE_PORT ? 0 : 1;
+		f->one_rudder_jam_angle = w->angle;
+		break;
+	case FAILURE_RUDDER_LOSS:
+		f->rudder_loss_time = t;
+		f->rudder_loss_which = w->side == CTL_SIDE_PORT ? 0 : 1;
+		break;
 	}
 }
 
@@ -447,6 +460,9 @@ static const char *time_key(int kind)
 	case FAILURE_HARD_OVER: return "hard_over_time";
 	case FAILURE_ENGINE: return "engine_loss_time";
 	case FAILURE_GYRO: return "gyro_fault_time";
+	case FAILURE_SHAFT: return "shaft_loss_time";
+	case FAILURE_ONE_JAM: return "one_rudder_jam_time";
+	case FAILURE_RUDDER_LOSS: return "rudder_loss_time";
 	default: return "helm_delay_time";
 	}
 }
@@ -488,6 +504,7 @@ ab_status evaluate_case_scenario(const struct scenario *base, const struct desig
 				add_set(sets, nsets, "ships.%s.failures.%s=none", out->ships[i].id, time_key(kind));
 		f->rudder_jam_time = f->hard_over_time = f->engine_loss_time = AB_NAN;
 		f->gyro_fault_time = f->helm_delay_time = AB_NAN;
+		f->shaft_loss_time = f->one_rudder_jam_time = f->rudder_loss_time = AB_NAN;
 	}
 	if (c->kind == EVAL_WINDOW) {
 		const struct study_window *w = &ec->window[k - 1];
@@ -504,10 +521,17 @@ ab_status evaluate_case_scenario(const struct scenario *base, const struct desig
 		add_set(sets, nsets, "ships.%s.failures.%s=%.10g s", id, time_key(w->kind), c->t_worst);
 		if (w->kind == FAILURE_HARD_OVER)
 			add_set(sets, nsets, "ships.%s.failures.hard_over_side=%s", id, ctl_side_names[w->side]);
+		if (failure_needs_twin(w->kind))
+			add_set(sets, nsets, "ships.%s.failures.%.*s_which=%s", id, (int)(strlen(time_key(w->kind)) - 5),
+			        time_key(w->kind), ctl_side_names[w->side]);
 		if (w->kind == FAILURE_JAM)
 			add_set(sets, nsets, "ships.%s.failures.rudder_jam_angle=%s", id, "none");
 		if (w->kind == FAILURE_JAM && isfinite(w->angle))
 			snprintf(sets[*nsets - 1], 160, "ships.%s.failures.rudder_jam_angle=%.10g deg", id, w->angle / AB_DEG);
+		if (w->kind == FAILURE_ONE_JAM && isfinite(w->angle))
+			add_set(sets, nsets, "ships.%s.failures.one_rudder_jam_angle=%.10g deg", id, w->angle / AB_DEG);
+		else if (w->kind == FAILURE_ONE_JAM)
+			add_set(sets, nsets, "ships.%s.failures.one_rudder_jam_angle=none", id);
 	}
 	if (c->kind == EVAL_PERTURBED) {
 		size_t p = (k - 1 - ec->nwindows) / 2;

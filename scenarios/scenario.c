@@ -249,6 +249,19 @@ static const schema_field fail_fields[] = {
 	       "time from which the rudder orders reach the steering gear late (default: never)"),
 	SF_QTYR(FL, "helm_delay", helm_delay, 0, UNITS_D_TIME, 0.0, 0.0, 600.0,
 	        "how late: the mean delay of a three-stage lag"),
+	SF_QTY(FL, "shaft_loss_time", shaft_loss_time, SF_NAN_DEFAULT, UNITS_D_TIME, 0,
+	       "twin screws: time one shaft is lost; its screw trails (windmills), the other keeps its order "
+	       "(default: never)"),
+	SF_ENUM(FL, "shaft_loss_which", shaft_loss_which, failure_which_names, 1, "the lost shaft: `port` or `starboard`"),
+	SF_QTY(FL, "one_rudder_jam_time", one_rudder_jam_time, SF_NAN_DEFAULT, UNITS_D_TIME, 0,
+	       "twin rudders: time one rudder jams; the other still follows the orders (default: never)"),
+	SF_ENUM(FL, "one_rudder_jam_which", one_rudder_jam_which, failure_which_names, 1,
+	        "the jammed rudder: `port` or `starboard`"),
+	SF_QTYR(FL, "one_rudder_jam_angle", one_rudder_jam_angle, SF_NAN_DEFAULT, UNITS_D_ANGLE, 0, -70 * DEG, 70 * DEG,
+	        "angle it is held at, taken at once (default: where the rudders are)"),
+	SF_QTY(FL, "rudder_loss_time", rudder_loss_time, SF_NAN_DEFAULT, UNITS_D_TIME, 0,
+	       "twin rudders: time one rudder is lost (no force); the other still follows the orders (default: never)"),
+	SF_ENUM(FL, "rudder_loss_which", rudder_loss_which, failure_which_names, 1, "the lost rudder: `port` or `starboard`"),
 	SF_MAP(FL, "reaction", one, reaction_schema, 0, "the crew's reaction (one)"),
 	SF_LIST(FL, "reactions", reaction, nreactions, CTL_MAX_REACTIONS, reaction_schema,
 	        "the crew's reactions, each at its own delay (several: e.g. hand steering, then breakaway)"),
@@ -328,6 +341,44 @@ static ab_status load_entry_ship(void *obj, const ynode *node, const char *path,
 	return s;
 }
 
+/* A window of a one-of-two failure: a ship with two, and the unit named by `side`. */
+static ab_status check_twin_window(const struct scenario_ship *e, const struct study_window *w, const ynode *node,
+                                   const char *where, ab_error *err)
+{
+	if (!failure_needs_twin(w->kind))
+		return AB_OK;
+	int twin = w->kind == FAILURE_SHAFT ? e->ship.prop.count == 2 : e->ship.rudder.count == 2;
+	if (!twin)
+		return schema_fail(err, node, where, "kind", "%s needs a ship with two %s, and %s has one",
+		                   failure_kind_name(w->kind), w->kind == FAILURE_SHAFT ? "shafts" : "rudders",
+		                   e->ship.name);
+	if (w->side != CTL_SIDE_PORT && w->side != CTL_SIDE_STARBOARD)
+		return schema_fail(err, node, where, "side", "%s: say which unit fails, side: port or starboard",
+		                   failure_kind_name(w->kind));
+	return AB_OK;
+}
+
+/* The failures of one of two shafts or rudders need a ship with two (docs/scenarios.md). */
+static ab_status check_twin_failures(const struct scenario_ship *e, const ynode *node, const char *path,
+                                     ab_error *err)
+{
+	static const char *const keys[FAILURE_NKINDS] = {
+		[FAILURE_SHAFT] = "failures.shaft_loss_time",
+		[FAILURE_ONE_JAM] = "failures.one_rudder_jam_time",
+		[FAILURE_RUDDER_LOSS] = "failures.rudder_loss_time",
+	};
+	for (int k = 0; k < FAILURE_NKINDS; k++) {
+		if (!failure_needs_twin(k) || isnan(failure_time(&e->fail, k)))
+			continue;
+		int twin = k == FAILURE_SHAFT ? e->ship.prop.count == 2 : e->ship.rudder.count == 2;
+		if (!twin)
+			return schema_fail(err, at(node, keys[k]), path, keys[k],
+			                   "%s needs a ship with two %s, and %s has one (propeller.count, rudder.count)",
+			                   failure_kind_name(k), k == FAILURE_SHAFT ? "shafts" : "rudders", e->ship.name);
+	}
+	return AB_OK;
+}
+
 static ab_status check_entry(void *obj, const ynode *node, const char *path, ab_error *err)
 {
 	struct scenario_ship *e = obj;
@@ -348,7 +399,7 @@ static ab_status check_entry(void *obj, const ynode *node, const char *path, ab_
 		                   "the derivative model with `surge: polynomial` only holds its set's speed %.4g m/s; "
 		                   "start at that speed or set derivative.surge: propeller",
 		                   e->ship.deriv.u0);
-	return AB_OK;
+	return check_twin_failures(e, node, path, err);
 }
 
 static ab_status check_waves(void *obj, const ynode *node, const char *path, ab_error *err)
@@ -549,7 +600,8 @@ static const schema_field window_fields[] = {
 	SF_QTY(SW, "to", to, SF_NAN_DEFAULT, UNITS_D_TIME, 0, "the window's end (default: as from)"),
 	SF_QTY(SW, "step", step, SF_NAN_DEFAULT | SF_POSITIVE, UNITS_D_TIME, 0,
 	       "spacing of the instants tried before the worst is refined (default: a tenth of the window, 30 s at most)"),
-	SF_ENUM(SW, "side", side, ctl_side_names, CTL_SIDE_TOWARD, "a hard over's side"),
+	SF_ENUM(SW, "side", side, ctl_side_names, CTL_SIDE_TOWARD,
+	        "a hard over's side; which of two shafts or rudders fails (`port` or `starboard`)"),
 	SF_QTYR(SW, "angle", angle, SF_NAN_DEFAULT, UNITS_D_ANGLE, 0, -70 * DEG, 70 * DEG,
 	        "a jam's angle (default: where the rudder is)"),
 };
@@ -730,8 +782,9 @@ static void validity_warnings(struct scenario *sc, const ynode *node)
 			     "longer describe the ship (docs/scenarios.md)",
 			     u / AB_KNOT, 100.0 * fabs(u / e->ship.deriv.u0 - 1.0), e->ship.deriv.u0 / AB_KNOT);
 		const struct ctl_failures *f = &e->fail;
-		int failures = isfinite(f->rudder_jam_time) || isfinite(f->hard_over_time) || isfinite(f->engine_loss_time) ||
-		               isfinite(f->gyro_fault_time) || isfinite(f->helm_delay_time);
+		int failures = 0;
+		for (int k = 0; k < FAILURE_NKINDS; k++)
+			failures |= isfinite(failure_time(f, k));
 		int windows = 0;
 		for (size_t k = 0; k < sc->study.nwindows; k++)
 			windows |= !strcmp(sc->study.window[k].ship, e->id);
@@ -821,15 +874,18 @@ static ab_status check_study_refs(struct scenario *sc, const ynode *node, ab_err
 	}
 	for (size_t i = 0; s == AB_OK && i < st->nwindows; i++) {
 		const struct study_window *w = &st->window[i];
-		int found = 0;
+		const struct scenario_ship *e = NULL;
 		for (size_t k = 0; k < sc->nships; k++)
-			found |= strcmp(sc->ships[k].id, w->ship) == 0;
+			if (strcmp(sc->ships[k].id, w->ship) == 0)
+				e = &sc->ships[k];
 		char where[48];
 		snprintf(where, sizeof where, "study.failures[%zu]", i);
-		if (!found)
+		if (!e)
 			s = schema_fail(err, at(node, where), where, "ship", "no ship \"%s\" under ships:", w->ship);
 		else if (isfinite(w->from) && isfinite(w->to) && !(w->to > w->from))
 			s = schema_fail(err, at(node, where), where, "to", "the window ends before it begins");
+		else
+			s = check_twin_window(e, w, at(node, where), where, err);
 	}
 	return s;
 }

@@ -21,6 +21,7 @@ void ctl_failures_none(struct ctl_failures *f)
 	memset(f, 0, sizeof *f);
 	f->rudder_jam_time = f->rudder_jam_angle = f->hard_over_time = f->engine_loss_time = AB_NAN;
 	f->gyro_fault_time = f->gyro_error = f->helm_delay_time = AB_NAN;
+	f->shaft_loss_time = f->one_rudder_jam_time = f->one_rudder_jam_angle = f->rudder_loss_time = AB_NAN;
 	f->helm_delay = 0.0;
 }
 

@@ -131,6 +131,13 @@ struct ctl_failures {
 	double gyro_error;       /* [rad] NaN: it sticks at the heading of that time; else it reads this much more (+ ccw) */
 	double helm_delay_time;  /* [s] from then on the rudder orders reach the steering gear late */
 	double helm_delay;       /* [s] by this much: the mean delay of a three-stage lag (docs/theory/safety.md §5) */
+	double shaft_loss_time;  /* [s] twin screws: one shaft is lost, its screw trails (windmills); NaN: never */
+	int shaft_loss_which;    /* [-] which: 0 port, 1 starboard (HF_PORT, HF_STARBOARD) */
+	double one_rudder_jam_time;  /* [s] twin rudders: one jams, the other still follows the order; NaN: never */
+	int one_rudder_jam_which;    /* [-] which: 0 port, 1 starboard */
+	double one_rudder_jam_angle; /* [rad] the angle it is held at; NaN: where it is */
+	double rudder_loss_time; /* [s] twin rudders: one is lost (no force); NaN: never */
+	int rudder_loss_which;   /* [-] which: 0 port, 1 starboard */
 	size_t nreactions;       /* [-] reactions, in the order of their delays */
 	struct ctl_reaction reaction[CTL_MAX_REACTIONS];
 	struct ctl_reaction one; /* the loader's: a single `reaction:` (copied into reaction[0]) */

@@ -11,8 +11,22 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const kind_names[FAILURE_NKINDS] = {"rudder_jam", "hard_over", "engine_loss", "gyro_fault",
-                                                       "helm_delay"};
+static const char *const kind_names[FAILURE_NKINDS] = {"rudder_jam", "hard_over",     "engine_loss",
+                                                       "gyro_fault", "helm_delay",    "shaft_loss",
+                                                       "one_rudder_jam", "rudder_loss"};
+
+const char *const failure_which_names[] = {"port", "starboard", NULL};
+
+int failure_needs_twin(int kind)
+{
+	return kind == FAILURE_SHAFT || kind == FAILURE_ONE_JAM || kind == FAILURE_RUDDER_LOSS;
+}
+
+/* The unit a twin failure takes: 0 port, 1 starboard (anything else counts as starboard). */
+static int which_of(int w)
+{
+	return w == 0 ? 0 : 1;
+}
 
 void failure_init(struct failure_state *s)
 {
@@ -34,6 +48,9 @@ double failure_time(const struct ctl_failures *f, int kind)
 	case FAILURE_ENGINE: return f->engine_loss_time;
 	case FAILURE_GYRO: return f->gyro_fault_time;
 	case FAILURE_HELM: return f->helm_delay > 0.0 ? f->helm_delay_time : AB_NAN;
+	case FAILURE_SHAFT: return f->shaft_loss_time;
+	case FAILURE_ONE_JAM: return f->one_rudder_jam_time;
+	case FAILURE_RUDDER_LOSS: return f->rudder_loss_time;
 	}
 	return AB_NAN;
 }
@@ -48,6 +65,31 @@ static double hard_over_angle(int side, double side_of, double max_angle)
 	case CTL_SIDE_STARBOARD: return max_angle;
 	case CTL_SIDE_AWAY: return side_of < 0.0 ? max_angle : -max_angle;
 	default: return side_of < 0.0 ? -max_angle : max_angle; /* toward; alone: to starboard */
+	}
+}
+
+/* One of two shafts or rudders fails: the unit's bit, what its event records and says. */
+static void begin_one_of_two(struct failure_state *s, const struct ctl_failures *f, int kind, const double *x,
+                             double *value, char *text, size_t n)
+{
+	int w = which_of(kind == FAILURE_SHAFT     ? f->shaft_loss_which
+	                 : kind == FAILURE_ONE_JAM ? f->one_rudder_jam_which
+	                                           : f->rudder_loss_which);
+	const char *one = failure_which_names[w], *other = failure_which_names[1 - w];
+	if (kind == FAILURE_SHAFT) {
+		s->trail = 1u << w;
+		*value = x[SX_N];
+		ab_format(text, n, "the %s shaft is lost: its screw trails, the %s one keeps its order", one, other);
+	} else if (kind == FAILURE_ONE_JAM) {
+		s->held = 1u << w;
+		s->one_hold = isfinite(f->one_rudder_jam_angle) ? f->one_rudder_jam_angle : x[SX_DELTA];
+		*value = s->one_hold;
+		ab_format(text, n, "the %s rudder jams at %+.1f deg, the %s one still answers", one, s->one_hold / AB_DEG,
+		          other);
+	} else {
+		s->gone = 1u << w;
+		*value = x[SX_DELTA];
+		ab_format(text, n, "the %s rudder is lost, the %s one still answers", one, other);
 	}
 }
 
@@ -91,6 +133,9 @@ int failure_begin(struct failure_state *s, const struct ctl_failures *f, int kin
 		*value = f->helm_delay;
 		ab_format(text, n, "rudder orders reach the steering gear %.0f s late", f->helm_delay);
 		break;
+	case FAILURE_SHAFT:
+	case FAILURE_ONE_JAM:
+	case FAILURE_RUDDER_LOSS: begin_one_of_two(s, f, kind, x, value, text, n); break;
 	}
 	return 1;
 }
@@ -102,8 +147,11 @@ double failure_reaction_time(const struct failure_state *s, const struct ctl_fai
 	return s->t_first + f->reaction[k].delay;
 }
 
-/* The steering failures a crew that takes over the steering leaves behind. */
-#define STEERING ((1u << FAILURE_JAM) | (1u << FAILURE_HARD_OVER) | (1u << FAILURE_GYRO) | (1u << FAILURE_HELM))
+/* The steering failures a crew that takes over the steering leaves behind (a jammed one of
+ * two rudders too: its gear taken over by hand; a lost rudder or shaft stays lost). */
+#define STEERING                                                                                                  \
+	((1u << FAILURE_JAM) | (1u << FAILURE_HARD_OVER) | (1u << FAILURE_GYRO) | (1u << FAILURE_HELM) |          \
+	 (1u << FAILURE_ONE_JAM))
 
 int failure_react(struct failure_state *s, const struct ctl_failures *f, int k, double t, const double *x,
                   const double *other, double side, char *text, size_t n)
@@ -205,6 +253,15 @@ void failure_orders(const struct failure_state *s, const struct ctl_cfg *c, cons
 	}
 	if (s->active & (1u << FAILURE_ENGINE))
 		o->engine_off = 1;
+	/* one of two: the other screw and rudder follow the orders (docs/theory/safety.md §5.1) */
+	if (s->active & (1u << FAILURE_SHAFT))
+		o->trail |= s->trail;
+	if (s->active & (1u << FAILURE_ONE_JAM)) {
+		o->held |= s->held;
+		o->delta_held = s->one_hold;
+	}
+	if (s->active & (1u << FAILURE_RUDDER_LOSS))
+		o->gone |= s->gone;
 	o->rate_scale = s->rate_scale;
 }
 

@@ -19,6 +19,9 @@ enum failure_kind {
 	FAILURE_ENGINE,     /* "engine_loss" */
 	FAILURE_GYRO,       /* "gyro_fault" */
 	FAILURE_HELM,       /* "helm_delay" */
+	FAILURE_SHAFT,      /* "shaft_loss": one of two shafts */
+	FAILURE_ONE_JAM,    /* "one_rudder_jam": one of two rudders */
+	FAILURE_RUDDER_LOSS, /* "rudder_loss": one of two rudders */
 	FAILURE_NKINDS
 };
 
@@ -41,7 +44,18 @@ struct failure_state {
 	double rate_scale;   /* [-] the steering gear's rate limit times this (1; hand steering: less) */
 	int speed;           /* [-] enum failure_speed */
 	double speed_value;  /* [m/s] the speed ordered */
+	double one_hold;     /* [rad] where the jammed one of two rudders is held */
+	unsigned trail;      /* [-] bit HF_PORT or HF_STARBOARD: the lost shaft (while shaft_loss is in force) */
+	unsigned held;       /* [-] bit of the jammed one of two rudders */
+	unsigned gone;       /* [-] bit of the lost one of two rudders */
 };
+
+/* The names of the twin units a failure takes (`which:`), index HF_PORT, HF_STARBOARD. */
+extern const char *const failure_which_names[]; /* "port", "starboard" */
+
+/* 1 when failure `kind` needs twin screws (shaft_loss) or twin rudders (the others of
+ * one of two rudders). */
+int failure_needs_twin(int kind);
 
 /* The state of a ship nothing has happened to. */
 void failure_init(struct failure_state *s);

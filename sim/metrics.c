@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "ctl.h"
+#include "failure.h"
 
 int metrics_overtaking(const double *a, const double *b)
 {
@@ -60,9 +61,8 @@ static double offset(const double *a, const double *b)
 
 int metrics_is_failure(const char *kind)
 {
-	static const char *const kinds[] = {"rudder_jam", "hard_over", "engine_loss", "gyro_fault", "helm_delay"};
-	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-		if (!strcmp(kind, kinds[i]))
+	for (int i = 0; i < FAILURE_NKINDS; i++)
+		if (!strcmp(kind, failure_kind_name(i)))
 			return 1;
 	return 0;
 }

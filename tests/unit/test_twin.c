@@ -14,9 +14,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "scenarios/scenario.h"
 #include "scenarios/shipfile.h"
 #include "sim/hf.h"
+#include "sim/ctl.h"
+#include "sim/failure.h"
 #include "sim/maneuver.h"
+#include "sim/metrics.h"
 #include "sim/ship.h"
 #include "tests/testutil.h"
 
@@ -182,6 +186,182 @@ static void test_turning_circle(void **state)
 	free(s4);
 }
 
+/* The starboard shaft lost at speed, rudder amidships: the port screw drives, the
+ * starboard one drags, N = -y_p (1 - t)(T_port - T_stbd) < 0 turns the ship clockwise, to
+ * starboard (docs/theory/axes.md: yaw + counter-clockwise); a lost port shaft the other way,
+ * by the same amount (a symmetric model). */
+static void test_shaft_loss_turns_toward_it(void **state)
+{
+	(void)state;
+	struct ship_def *sd = tu_ship(TWIN, NULL, 0);
+	struct ship_model *m = model(sd);
+	double u = 7.7, n = ship_steady_rpm(m, u);
+	struct hf_input stb = {.u = u, .n = n, .trail = 1u << HF_STARBOARD}, prt = stb, both = stb;
+	prt.trail = 1u << HF_PORT;
+	both.trail = 0;
+	struct hf_output fs, fp, fb;
+	m->hf->forces(m->ws, &stb, &fs);
+	m->hf->forces(m->ws, &prt, &fp);
+	m->hf->forces(m->ws, &both, &fb);
+	assert_true(fs.N < 0.0 && fp.N > 0.0);
+	tu_assert_near(fs.N, -fp.N, 1e-9 * fabs(fp.N));
+	/* the trailing screw windmills at zero torque and drags: less thrust than half */
+	assert_true(fs.thrust < 0.5 * fb.thrust);
+	free(m);
+	free(sd);
+}
+
+/* Linear derivatives of the model about (u, 0, 0, 0, n) with the failure of in: central
+ * differences of step h (v in m/s, delta in rad). */
+static void derivs_at(const struct ship_model *m, struct hf_input in, double d[2][2], double f0[2])
+{
+	struct hf_output f;
+	m->hf->forces(m->ws, &in, &f);
+	f0[0] = f.Y;
+	f0[1] = f.N;
+	for (int j = 0; j < 2; j++) {
+		double h = j == 0 ? 1e-4 : 1e-5;
+		struct hf_input p = in, q = in;
+		*(j == 0 ? &p.v : &p.delta) += h;
+		*(j == 0 ? &q.v : &q.delta) -= h;
+		struct hf_output fp, fq;
+		m->hf->forces(m->ws, &p, &fp);
+		m->hf->forces(m->ws, &q, &fq);
+		d[0][j] = (fp.Y - fq.Y) / (2.0 * h);
+		d[1][j] = (fp.N - fq.N) / (2.0 * h);
+	}
+}
+
+/* A twin-screw MARINER under its autopilot loses its starboard shaft at 300 s: the event
+ * is recorded, the ship first turns to starboard, and the autopilot holds the course with
+ * a standing rudder to port. That rudder against the hand computation of the moment
+ * balance at the run's final speed and shaft speed: the asymmetric Y0, N0 of the failed
+ * drive at v = delta = 0 balanced by the linear sway and rudder terms of the failed ship,
+ * Yv v + Yd delta = -Y0, Nv v + Nd delta = -N0 (docs/theory/safety.md §5.1). The linear
+ * balance leaves out the terms of second order in v and delta (the rudder's sin and cos,
+ * the cross-flow drag |V| V), of relative size |delta| and |v|/u against the linear ones:
+ * 0.6 % and 0.13 % at the -0.32 deg and -0.010 m/s found; 1 % holds them. */
+static void test_shaft_loss_standing_rudder(void **state)
+{
+	(void)state;
+	struct ship_def *sd = tu_ship(TWIN, NULL, 0);
+	struct world_config *cfg = tu_one_ship(sd, &ctl_pd_law, sd->p.speed, 2400.0);
+	cfg->ship[0].fail.shaft_loss_time = 300.0;
+	cfg->ship[0].fail.shaft_loss_which = HF_STARBOARD;
+	trace *tr = tu_world_run(cfg, NULL, NULL);
+	const struct world_sample *s = trace_samples(tr);
+	size_t ns = trace_nsamples(tr);
+	const struct world_event *ev = trace_events(tr);
+	int seen = 0;
+	for (size_t i = 0; i < trace_nevents(tr); i++)
+		if (!strcmp(ev[i].kind, "shaft_loss")) {
+			seen = 1;
+			tu_assert_near(ev[i].t, 300.0, 1e-6);
+			assert_true(metrics_is_failure(ev[i].kind));
+		}
+	assert_true(seen);
+	double psi_min = 0.0;
+	for (size_t i = 0; i < ns; i++)
+		if (s[i].t > 300.0 && s[i].t < 400.0)
+			psi_min = fmin(psi_min, s[i].s[0].x[SX_PSI]);
+	assert_true(psi_min < -0.05 * AB_DEG); /* to starboard first (-0.09 deg under the autopilot) */
+	const struct world_ship_sample *last = &s[ns - 1].s[0];
+	const double *x = last->x;
+	assert_true(last->o.trail == 1u << HF_STARBOARD);
+	tu_assert_near(x[SX_R], 0.0, 1e-4 * AB_DEG); /* settled */
+	struct ship_model *m = model(sd);
+	struct hf_input in = {.u = x[SX_U], .n = x[SX_N], .trail = last->o.trail};
+	double d[2][2], f0[2];
+	derivs_at(m, in, d, f0);
+	double det = d[0][0] * d[1][1] - d[0][1] * d[1][0];
+	double v = (-f0[0] * d[1][1] + f0[1] * d[0][1]) / det;
+	double delta = (-f0[1] * d[0][0] + f0[0] * d[1][0]) / det;
+	fprintf(stderr, "standing rudder %.5f deg (hand: %.5f deg), drift %.6f m/s (hand: %.6f), speed %.3f m/s, "
+	        "%.1f rpm, N0 %.4g N m\n", x[SX_DELTA] / AB_DEG, delta / AB_DEG, x[SX_V], v, x[SX_U], 60 * x[SX_N], f0[1]);
+	assert_true(x[SX_DELTA] < 0.0); /* port rudder against the swing to starboard */
+	tu_assert_rel(x[SX_DELTA], delta, 0.01);
+	free(m);
+	trace_destroy(tr);
+	free(cfg);
+	free(sd);
+}
+
+/* A single-screw ship given a failure of one of two: refused at the key's position. */
+static void test_single_refused(void **state)
+{
+	(void)state;
+	static const char *const kinds[] = {"shaft_loss_time", "one_rudder_jam_time", "rudder_loss_time"};
+	char ship[4096];
+	assert_non_null(realpath(tu_src(SINGLE), ship));
+	for (size_t k = 0; k < 3; k++) {
+		char text[5120];
+		snprintf(text, sizeof text,
+		         "name: t\nduration: 100 s\nships:\n  A:\n    ship: %s\n"
+		         "    initial: {x: 0 m, y: 0 m, heading: 0 deg, speed: 15 kn}\n"
+		         "    failures:\n      %s: 50 s\n",
+		         ship, kinds[k]);
+		const char *path = tu_write(0, "single.yaml", text);
+		struct scenario *sc = calloc(1, sizeof *sc);
+		ab_error e;
+		assert_int_not_equal(scenario_load(path, NULL, 0, sc, &e), AB_OK);
+		if (!strstr(e.field, kinds[k]) || !strstr(e.msg, "has one") || e.line != 8)
+			fail_msg("%s: %s line %d: %s", kinds[k], e.field, e.line, e.msg);
+		free(sc);
+	}
+}
+
+/* One rudder of two jammed where it is, the other following the order; hand steering
+ * frees it (the gear taken over), a lost rudder stays lost. */
+static void test_one_rudder_orders(void **state)
+{
+	(void)state;
+	struct ship_def *sd = tu_ship(TWIN, NULL, 0);
+	struct ship_model *m = model(sd);
+	struct ctl_failures f;
+	ctl_failures_none(&f);
+	f.one_rudder_jam_time = 10.0;
+	f.one_rudder_jam_which = HF_PORT;
+	f.rudder_loss_time = 20.0;
+	f.rudder_loss_which = HF_STARBOARD;
+	f.nreactions = 1;
+	f.reaction[0] = (struct ctl_reaction){.action = CTL_ACT_HAND_STEERING, .delay = 30.0, .rate = 0.5};
+	struct failure_state st;
+	failure_init(&st);
+	double x[SHIP_NX] = {0}, value;
+	x[SX_U] = 7.7;
+	x[SX_DELTA] = 0.1;
+	char text[128];
+	assert_int_equal(failure_begin(&st, &f, FAILURE_ONE_JAM, 10.0, x, 0.0, 0.6, &value, text, sizeof text), 1);
+	tu_assert_near(value, 0.1, 0.0);
+	assert_non_null(strstr(text, "port rudder jams"));
+	struct ctl_cfg c;
+	memset(&c, 0, sizeof c);
+	struct ship_orders o = {.delta = -0.2};
+	failure_orders(&st, &c, m, x, NULL, &o, NULL);
+	assert_true(o.held == 1u << HF_PORT && o.gone == 0 && o.trail == 0);
+	tu_assert_near(o.delta_held, 0.1, 0.0);
+	tu_assert_near(o.delta, -0.2, 0.0); /* the starboard rudder follows */
+	assert_int_equal(failure_begin(&st, &f, FAILURE_RUDDER_LOSS, 20.0, x, 0.0, 0.6, &value, text, sizeof text), 1);
+	assert_int_equal(failure_react(&st, &f, 0, 40.0, x, NULL, 0.0, text, sizeof text), 1);
+	struct ship_orders o2 = {.delta = -0.2};
+	failure_orders(&st, &c, m, x, NULL, &o2, NULL);
+	assert_true(o2.held == 0 && o2.gone == 1u << HF_STARBOARD);
+	/* the forces: a rudder held at the ordered angle is a healthy one; with one rudder
+	 * lost on a straight course the rudders' side force halves (each gives the same) */
+	struct hf_input a = {.u = 7.7, .delta = 0.1, .n = 2.0}, b = a, g = a;
+	b.held = 1u << HF_PORT;
+	b.delta_held = 0.1;
+	g.gone = 1u << HF_STARBOARD;
+	struct hf_output fa, fb, fg;
+	m->hf->forces(m->ws, &a, &fa);
+	m->hf->forces(m->ws, &b, &fb);
+	m->hf->forces(m->ws, &g, &fg);
+	assert_true(fa.N == fb.N && fa.Y == fb.Y);
+	tu_assert_near(fg.Y_rudder, 0.5 * fa.Y_rudder, 1e-12 * fabs(fa.Y_rudder));
+	free(m);
+	free(sd);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -189,6 +369,10 @@ int main(void)
 		cmocka_unit_test(test_straight_equals_single),
 		cmocka_unit_test(test_turn_yaw_damping),
 		cmocka_unit_test(test_turning_circle),
+		cmocka_unit_test(test_shaft_loss_turns_toward_it),
+		cmocka_unit_test(test_shaft_loss_standing_rudder),
+		cmocka_unit_test(test_single_refused),
+		cmocka_unit_test(test_one_rudder_orders),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
