@@ -8,7 +8,8 @@
  * hard over toward the guide alongside - the time left to the crew, with the crew's
  * reaction after 30 s and without it; UNREP in the seed's regular waves - station held,
  * both ships pushed with the waves, both rudders to port alongside; the guide's course
- * changes alongside - followed without ringing.
+ * changes alongside - followed without ringing; UNREP with the twin-screw approach ship's
+ * shaft toward the guide lost alongside - held by the rudder, no danger.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -42,6 +43,18 @@ static struct result run(const char *rel)
 	if (r.st < 0)
 		fail_msg("%s: %s", rel, e.msg);
 	return r;
+}
+
+/* Loads rel and executes it with its branch without the reactions into tr and *r,
+ * expecting the status want; the scenario, calloc'ed. */
+static struct scenario *execute(const char *rel, trace *tr, struct run_result *r, ab_status want)
+{
+	struct scenario *sc = calloc(1, sizeof *sc);
+	ab_error e;
+	if (scenario_load(tu_src(rel), NULL, 0, sc, &e))
+		fail_msg("%s: %s", rel, e.msg);
+	assert_int_equal(run_execute(sc, NULL, NULL, tr, r, &e), want);
+	return sc;
 }
 
 static void done(struct result *r)
@@ -273,13 +286,10 @@ static void test_unrep_course_change(void **state)
 static void test_unrep_rudder_failure(void **state)
 {
 	(void)state;
-	struct scenario *sc = calloc(1, sizeof *sc);
-	ab_error e;
-	if (scenario_load(tu_src("scenarios/library/unrep-rudder-failure.yaml"), NULL, 0, sc, &e))
-		fail_msg("%s", e.msg);
 	trace *tr = trace_create();
 	struct run_result r;
-	assert_int_equal(run_execute(sc, NULL, NULL, tr, &r, &e), AB_CONTACT);
+	ab_error e;
+	struct scenario *sc = execute("scenarios/library/unrep-rudder-failure.yaml", tr, &r, AB_CONTACT);
 	const struct metrics_failure *a = &r.m.after[0], *b = &r.without.after[0];
 	tu_assert_near(a->time, 2000.0, 1e-9);
 	tu_assert_near(a->reaction_time, 2030.0, 1e-9);
@@ -324,10 +334,52 @@ static void test_unrep_rudder_failure(void **state)
 	free(sc);
 }
 
+/* UNREP with the twin-screw approach ship's starboard shaft (toward the guide) lost at
+ * 2000 s, breakaway after 60 s: the event at its time, the autopilot's port rudder
+ * against the swing toward the guide while on station, and no danger with or without the
+ * reaction: least clearance after the failure 38.3 m with it, 39.2 m without (measured
+ * at 7e805e7; held to 10 %, as the rudder failure's times above). */
+static void test_unrep_shaft_loss(void **state)
+{
+	(void)state;
+	trace *tr = trace_create();
+	struct run_result r;
+	struct scenario *sc = execute("scenarios/library/unrep-shaft-loss.yaml", tr, &r, AB_OK);
+	const struct metrics_failure *a = &r.m.after[0], *b = &r.without.after[0];
+	tu_assert_near(a->time, 2000.0, 1e-9);
+	tu_assert_near(a->reaction_time, 2060.0, 1e-9);
+	assert_true(r.has_without && !r.m.contact && !r.without.contact);
+	tu_assert_rel(a->min_clearance, 38.3, 0.1);
+	tu_assert_rel(b->min_clearance, 39.2, 0.1);
+	int seen = 0;
+	for (size_t i = 0; i < trace_nevents(tr); i++)
+		seen |= !strcmp(trace_events(tr)[i].kind, "shaft_loss") && trace_events(tr)[i].ship == 0;
+	assert_true(seen);
+	/* before the reaction: A swings toward the guide (to starboard, heading down) and its
+	 * rudder moves to port, from +0.46 deg on station to -0.07 deg at 2060 s (measured) */
+	const struct world_sample *s = trace_samples(tr);
+	double d0 = AB_NAN, d1 = AB_NAN, psi0 = AB_NAN, psi_min = AB_INF;
+	for (size_t i = 0; i < trace_nsamples(tr); i++) {
+		if (s[i].t == 1999.0) {
+			d0 = s[i].s[0].x[SX_DELTA];
+			psi0 = s[i].s[0].x[SX_PSI];
+		}
+		if (s[i].t == 2059.0)
+			d1 = s[i].s[0].x[SX_DELTA];
+		if (s[i].t > 2000.0 && s[i].t < 2060.0)
+			psi_min = fmin(psi_min, s[i].s[0].x[SX_PSI]);
+	}
+	assert_true(d1 < d0 - 0.3 * AB_DEG);
+	assert_true(psi_min < psi0);
+	trace_destroy(tr);
+	free(sc);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_overtaking),
+		cmocka_unit_test(test_unrep_shaft_loss),
 		cmocka_unit_test(test_overtaking_rudder_failure),
 		cmocka_unit_test(test_unrep_calm),
 		cmocka_unit_test(test_unrep_waves),

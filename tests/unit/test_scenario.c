@@ -465,8 +465,8 @@ static void test_library_loads(void **state)
 	(void)state;
 	const char *files[] = {"scenarios/library/overtaking.yaml", "scenarios/library/overtaking-rudder-failure.yaml",
 	                       "scenarios/library/unrep-calm.yaml", "scenarios/library/unrep-waves.yaml",
-	                       "scenarios/library/unrep-sea-state.yaml"};
-	for (int i = 0; i < 5; i++) {
+	                       "scenarios/library/unrep-sea-state.yaml", "scenarios/library/unrep-shaft-loss.yaml"};
+	for (int i = 0; i < 6; i++) {
 		struct scenario *sc = calloc(1, sizeof *sc);
 		ab_error e;
 		if (scenario_load(tu_src(files[i]), NULL, 0, sc, &e))
