@@ -1,8 +1,9 @@
 /*
  * test_hf_mmg.c - the MMG back-end in itself: the frame conversion (made symmetric, the
  * model mirrors), the side-dependent coefficients (each side's gamma_R is used on its
- * own side), the hull-only derivatives plus the written-out Coriolis terms, and the
- * propeller's thrust as the shaft stops.
+ * own side), the hull-only derivatives plus the written-out Coriolis terms, the
+ * propeller's thrust as the shaft stops (the four-quadrant series beyond zero thrust),
+ * the first quadrant unchanged to the bit, and the full astern stopping test.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -13,6 +14,7 @@
 #include <stdlib.h>
 
 #include "scenarios/shipfile.h"
+#include "sim/ctl.h"
 #include "sim/ship.h"
 #include "tests/testutil.h"
 
@@ -121,6 +123,46 @@ static void test_thrust_as_shaft_stops(void **state)
 	free(sd);
 }
 
+/* The first quadrant up to zero thrust is Yasukawa & Yoshimura's quadratic KT to the bit
+ * (compared with ==): every result from before the four quadrants stays as it was. */
+static void test_first_quadrant_exact(void **state)
+{
+	(void)state;
+	struct ship_def *sd;
+	struct ship_model *m = kvlcc2(NULL, 0, &sd);
+	const struct ship_mmg *c = &sd->mmg;
+	double D = sd->prop.diameter, u = sd->p.speed;
+	for (int k = 3; k <= 20; k++) {
+		double n = 2.0 * k; /* J = u (1 - wP0)/(n D) from 0.55 at 6 rps to 0.08 at 40 rps: below j0 = 0.768 */
+		struct hf_input in = {.u = u, .n = n};
+		struct hf_output f;
+		m->hf->forces(m->ws, &in, &f);
+		double up = u * ((1.0 - c->wP0) * 1.0), nd = n * D;
+		double want = sd->p.rho * D * D * (c->k0 * nd * nd + c->k1 * nd * up + c->k2 * up * up);
+		assert_true(f.thrust == want);
+	}
+	free(m);
+	free(sd);
+}
+
+/* The full astern stopping test of the MMG KVLCC2 runs (the shaft reversed, the inflow
+ * from ahead: the series' second quadrant) and stops the ship: 17.1 s and 12.67 m
+ * (1.81 L) at model scale, measured at this commit with the file's max_rpm 30 rps (full
+ * astern 25.3 rps, twice the approach's 11.9 rps); held to 10 %, a change of the astern
+ * model that moves it further is worth a look. */
+static void test_crash_stop(void **state)
+{
+	(void)state;
+	struct ship_def *sd;
+	struct ship_model *m = kvlcc2(NULL, 0, &sd);
+	struct maneuver_result r = tu_maneuver(sd, CTL_PROG_STOP, 0.0, 0.0, AB_NAN, 120.0, 0.1);
+	assert_int_equal(r.stopping.track_ok, 1);
+	tu_assert_rel(r.stopping.time_to_stop, 17.1, 0.1);
+	tu_assert_rel(r.stopping.track_reach, 12.67, 0.1);
+	free(m);
+	free(sd);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -128,6 +170,8 @@ int main(void)
 		cmocka_unit_test(test_sides_differ),
 		cmocka_unit_test(test_coriolis_terms),
 		cmocka_unit_test(test_thrust_as_shaft_stops),
+		cmocka_unit_test(test_first_quadrant_exact),
+		cmocka_unit_test(test_crash_stop),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
