@@ -47,6 +47,8 @@ static const struct {
 	{"gyro_fault", FIG_EVENT_FAILURE},
 	{"helm_delay", FIG_EVENT_FAILURE},
 	{"rudder_loss", FIG_EVENT_FAILURE},
+	{"shaft_loss", FIG_EVENT_FAILURE},
+	{"one_rudder_jam", FIG_EVENT_FAILURE},
 	{"propeller_loss", FIG_EVENT_FAILURE},
 	{"reaction", FIG_EVENT_REACTION},
 	{"contact", FIG_EVENT_CONTACT},

@@ -667,7 +667,7 @@ static const ynode *twin_key(const ynode *node, const char *key)
 }
 
 /* Twin screws and twin rudders: the spacing given, inside the beam, a rudder per screw, a
- * back-end that takes them (docs/ships.md, docs/theory/propulsion.md §7). */
+ * back-end that takes them (docs/ships.md, docs/theory/propulsion.md §8). */
 static ab_status check_twin(const struct ship_def *sd, const ynode *node, const char *path, ab_error *err)
 {
 	int screws = sd->prop.count == 2 && isfinite(sd->prop.diameter) ? 2 : 1;

@@ -48,7 +48,7 @@ void hf_units_init(struct hf_units *u, const struct ship_def *sd)
 double hf_screw(const struct hf_input *in, const struct hf_units *un, int k, double w, double beta_w, double d,
                 double *uk)
 {
-	/* the shaft's axial speed in a turn: u - r y (docs/theory/propulsion.md eq. 26) */
+	/* the shaft's axial speed in a turn: u - r y (docs/theory/propulsion.md eq. 9) */
 	*uk = un->screws == 2 ? in->u - in->r * un->yp[k] : in->u;
 	if (in->trail & (1u << k))
 		return prop_windmill_rpm(beta_w, d, *uk * (1.0 - w));

@@ -118,7 +118,7 @@ void hf_units_init(struct hf_units *u, const struct ship_def *sd);
 /* Screw k of the input: the surge speed at its shaft u - r y_k [m/s] (*uk), and its shaft
  * speed [1/s]: the ordered n, or, when its shaft is lost (in->trail), the windmilling
  * speed of the axial inflow uk (1 - w) at beta_w [rad] (prop_windmill_rpm, diameter d [m]).
- * docs/theory/propulsion.md eq. 26-27. */
+ * docs/theory/propulsion.md eq. 9-10. */
 double hf_screw(const struct hf_input *in, const struct hf_units *un, int k, double w, double beta_w, double d,
                 double *uk);
 

@@ -43,7 +43,7 @@ static double quadratic_j0(double k0, double k1, double k2)
 
 /* The four-quadrant curve of the MMG screw: its quadratic KT tabulated from J = 0 to 1.3 j0
  * (KQ: the B-series of the file's propeller, for the blend only), continued by the series
- * of prop.c outside the first quadrant (docs/theory/propulsion.md §2, eq. 29). */
+ * of prop.c outside the first quadrant (docs/theory/propulsion.md §2, eq. 12). */
 static void mmg_curve(struct mmg_ws *w, const struct ship_def *sd)
 {
 	const struct ship_mmg *c = &w->c;
@@ -128,7 +128,7 @@ static double mmg_inflow(const struct mmg_ws *w, double u, double beta, double r
 
 /* Thrust [N] of the screw at shaft speed n with inflow up, and its thrust loading for the
  * rudder. The first quadrant up to zero thrust: Yasukawa & Yoshimura 2015 eq. 11, written
- * for n -> 0; elsewhere the four-quadrant series (docs/theory/propulsion.md eq. 29). */
+ * for n -> 0; elsewhere the four-quadrant series (docs/theory/propulsion.md eq. 12). */
 static double mmg_screw(const struct mmg_ws *w, double up, double n, double *ct)
 {
 	const struct ship_mmg *c = &w->c;
@@ -169,7 +169,7 @@ static void mmg_forces(const void *wsp, const struct hf_input *in, struct hf_out
 	if (U < 1e-6)
 		U = 1e-6;
 	/* the drift angle as seen from ahead also in sternway (|u|): continuous through u = 0,
-	 * where the ship stops (docs/theory/propulsion.md eq. 29) */
+	 * where the ship stops (docs/theory/propulsion.md eq. 12) */
 	double v = vm / U, r = rm * w->L / U, beta = atan2(-vm, fabs(u));
 	double q = 0.5 * w->rho * w->L * w->d * U * U;
 	double v2 = v * v, r2 = r * r;
@@ -187,7 +187,7 @@ static void mmg_forces(const void *wsp, const struct hf_input *in, struct hf_out
 		double tk = mmg_screw(w, up, nk, &ct);
 		T += tk;
 		/* the moments of the screw's thrust and of the rudder's drag at their y, N = -y X
-		 * (docs/theory/propulsion.md eq. 28) */
+		 * (docs/theory/propulsion.md eq. 11) */
 		if (w->un.screws == 2)
 			NR -= ym * (1.0 - c->tP) * tk;
 		if (in->gone & (1u << k))

@@ -176,7 +176,7 @@ static void rudder_forces(const struct slender_ws *w, const struct hf_input *in,
 /* The screws and the rudders in their slipstreams: thrust T [N], the torque of a driven
  * screw [N m], the rudders' forces X, Y, N and the moment of the screws' thrust about
  * midship; one screw and rudder on the centreline, or each twin unit at its y
- * (docs/theory/propulsion.md eq. 26-28). */
+ * (docs/theory/propulsion.md eq. 9-11). */
 static void units(const struct slender_ws *w, const struct hf_input *in, struct hf_output *out, double *Xr,
                   double *Yr, double *Nr, double *Np)
 {

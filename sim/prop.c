@@ -444,7 +444,7 @@ double prop_thrust(const struct prop_curve *c, double rho, double d, double n, d
 double prop_windmill_beta(const struct prop_curve *c)
 {
 	/* bisection on CQ*(beta) between zero thrust (CQ* > 0: the screw still takes torque)
-	 * and the locked screw at 90 deg; docs/theory/propulsion.md eq. 27 */
+	 * and the locked screw at 90 deg; docs/theory/propulsion.md eq. 10 */
 	double lo = c->beta0, hi = 0.5 * AB_PI, ct, cq;
 	prop_fq(c, hi, &ct, &cq);
 	if (!(cq < 0.0))
@@ -465,7 +465,7 @@ double prop_windmill_beta(const struct prop_curve *c)
 
 double prop_windmill_rpm(double beta_w, double d, double va)
 {
-	/* beta = atan2(va, 0.7 pi n D) held at beta_w: n = va / (0.7 pi D tan beta_w); eq. 27 */
+	/* beta = atan2(va, 0.7 pi n D) held at beta_w: n = va / (0.7 pi D tan beta_w); eq. 10 */
 	if (!(va > 0.0) || !(beta_w < 0.5 * AB_PI))
 		return 0.0;
 	return va / (0.7 * AB_PI * d * tan(beta_w));

@@ -68,12 +68,12 @@ double prop_thrust(const struct prop_curve *c, double rho, double d, double n, d
 /* The hydrodynamic pitch angle [rad] at which a screw of curve c takes no torque
  * (CQ*(beta) = 0 between the zero-thrust angle beta0 and 90 deg): a lost shaft trailing
  * free (declutched, friction neglected) windmills there. 90 deg (the screw stands still)
- * when the curve has no such angle. docs/theory/propulsion.md eq. 27. */
+ * when the curve has no such angle. docs/theory/propulsion.md eq. 10. */
 double prop_windmill_beta(const struct prop_curve *c);
 
 /* Shaft speed [1/s] of a screw of diameter d [m] windmilling at beta_w [rad] in the axial
  * inflow va [m/s]: va / (0.7 pi d tan beta_w); 0 for va <= 0 (no inflow from ahead: the
- * trailing screw is taken as standing) or beta_w = 90 deg. docs/theory/propulsion.md eq. 27. */
+ * trailing screw is taken as standing) or beta_w = 90 deg. docs/theory/propulsion.md eq. 10. */
 double prop_windmill_rpm(double beta_w, double d, double va);
 
 /* Holtrop (1984) single-screw wake fraction and thrust deduction (docs/theory/

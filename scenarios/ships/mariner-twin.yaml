@@ -23,7 +23,7 @@
 #  - Shafts 9 m apart (0.39 B), the usual 0.35-0.45 B of twin-screw merchant and naval
 #    hulls; each rudder right behind its screw (rudder.spacing left to the shafts').
 #  - One engine order for both shafts (the state keeps one shaft speed; a lost shaft
-#    trails free, windmilling at zero torque: docs/theory/propulsion.md eq. 27).
+#    trails free, windmilling at zero torque: docs/theory/propulsion.md eq. 10).
 #  - The hull's own forces are the MARINER's slender-body ones: the skegs and shaft
 #    brackets of a real twin-screw stern are not modelled.
 derive:

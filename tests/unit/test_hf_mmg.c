@@ -107,7 +107,7 @@ static void test_thrust_as_shaft_stops(void **state)
 		assert_true(isfinite(f.thrust) && isfinite(f.X));
 		/* falls as the shaft slows while the screw still drives: the quadratic KT up to
 		 * zero thrust, then the four-quadrant series blended on (docs/theory/propulsion.md
-		 * eq. 29); the dragging screw's thrust near n = 0 follows the series' ripple */
+		 * eq. 12); the dragging screw's thrust near n = 0 follows the series' ripple */
 		if (k > 0 && prev > 0.0)
 			assert_true(f.thrust < prev);
 		prev = f.thrust;

@@ -125,7 +125,7 @@ static void test_straight_equals_single(void **state)
 
 /* What the twin model changes by design: in a turn the screw at y sees u - r y, and the
  * thrust difference turns the ship back, dN/dr = 2 y^2 (1 - t) dT/du per screw
- * (docs/theory/propulsion.md eq. 30). Both sides by central differences of step h: their
+ * (docs/theory/propulsion.md eq. 13). Both sides by central differences of step h: their
  * truncation is (h y / u)^2 ~ 1e-9 relative, rounding ~ 1e-10; 1e-6 relative holds both. */
 static void test_turn_yaw_damping(void **state)
 {
