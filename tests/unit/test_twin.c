@@ -89,6 +89,23 @@ static void test_keys(void **state)
 	expect_refusal(SINGLE, lone, 1, "shaft_spacing", "needs twin screws");
 }
 
+/* The single ship m1 at a and its twin m2 at a with sqrt(2) times the shaft speed give the
+ * same forces to 1e-9 of their scale (L [m]: the moment's lever). */
+static void same_forces(const struct ship_model *m1, const struct ship_model *m2, const struct hf_input *a, double L)
+{
+	struct hf_input b = *a;
+	b.n = sqrt(2.0) * a->n;
+	struct hf_output fa, fb;
+	m1->hf->forces(m1->ws, a, &fa);
+	m2->hf->forces(m2->ws, &b, &fb);
+	double scale = fabs(fa.X) + fabs(fa.Y) + fabs(fa.N) / L;
+	tu_assert_near(fb.X, fa.X, 1e-9 * scale);
+	tu_assert_near(fb.Y, fa.Y, 1e-9 * scale);
+	tu_assert_near(fb.N, fa.N, 1e-9 * scale * L);
+	tu_assert_near(fb.thrust, fa.thrust, 1e-9 * scale);
+	tu_assert_near(fb.Y_rudder, fa.Y_rudder, 1e-9 * scale);
+}
+
 /* On a straight course (r = 0) every twin unit sees the single one's inflow: each screw
  * gives half the thrust at sqrt(2) times the shaft speed (n^2 D^4 halves at the same J)
  * and each rudder half the force (half the area, the same D/span and thrust loading). The
@@ -105,17 +122,7 @@ static void test_straight_equals_single(void **state)
 		for (size_t j = 0; j < 3; j++)
 			for (size_t k = 0; k < 4; k++) {
 				struct hf_input a = {.u = 7.7, .v = v[i], .delta = d[j], .n = n[k]};
-				struct hf_input b = a;
-				b.n = sqrt(2.0) * n[k];
-				struct hf_output fa, fb;
-				m1->hf->forces(m1->ws, &a, &fa);
-				m2->hf->forces(m2->ws, &b, &fb);
-				double scale = fabs(fa.X) + fabs(fa.Y) + fabs(fa.N) / s1->p.lpp;
-				tu_assert_near(fb.X, fa.X, 1e-9 * scale);
-				tu_assert_near(fb.Y, fa.Y, 1e-9 * scale);
-				tu_assert_near(fb.N, fa.N, 1e-9 * scale * s1->p.lpp);
-				tu_assert_near(fb.thrust, fa.thrust, 1e-9 * scale);
-				tu_assert_near(fb.Y_rudder, fa.Y_rudder, 1e-9 * scale);
+				same_forces(m1, m2, &a, s1->p.lpp);
 			}
 	free(m1);
 	free(m2);
@@ -362,6 +369,36 @@ static void test_one_rudder_orders(void **state)
 	free(sd);
 }
 
+/* The MMG back-end takes twin units as the slender-body one does: the KVLCC2 with two
+ * screws of D/sqrt(2) and two rudders of half the area and span/sqrt(2) (the same D/H_R),
+ * on a straight course, is the KVLCC2 (1e-9 of the forces' scale, as above); with its
+ * starboard shaft trailing it turns to starboard. */
+static void test_mmg_twin(void **state)
+{
+	(void)state;
+	struct shipfile_set two[] = {{"propeller.count", "2"},           {"propeller.shaft_spacing", "0.3 m"},
+	                             {"propeller.diameter", "0.15273506473629425 m"}, {"rudder.area", "0.02695 m^2"},
+	                             {"mmg.rudder_span", "0.24395183950935886 m"}};
+	struct ship_def *s1 = tu_ship("scenarios/ships/kvlcc2-l7.yaml", NULL, 0);
+	struct ship_def *s2 = tu_ship("scenarios/ships/kvlcc2-l7.yaml", two, 5);
+	struct ship_model *m1 = model(s1), *m2 = model(s2);
+	const double v[] = {0.0, 0.05, -0.08}, d[] = {0.0, 0.2, -0.35}, n[] = {8.0, 11.85, 3.0};
+	for (size_t i = 0; i < 3; i++)
+		for (size_t j = 0; j < 3; j++)
+			for (size_t k = 0; k < 3; k++) {
+				struct hf_input a = {.u = 1.179, .v = v[i], .delta = d[j], .n = n[k]};
+				same_forces(m1, m2, &a, s1->p.lpp);
+			}
+	struct hf_input t = {.u = 1.179, .n = sqrt(2.0) * 11.85, .trail = 1u << HF_STARBOARD};
+	struct hf_output ft;
+	m2->hf->forces(m2->ws, &t, &ft);
+	assert_true(ft.N < 0.0);
+	free(m1);
+	free(m2);
+	free(s1);
+	free(s2);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -373,6 +410,7 @@ int main(void)
 		cmocka_unit_test(test_shaft_loss_standing_rudder),
 		cmocka_unit_test(test_single_refused),
 		cmocka_unit_test(test_one_rudder_orders),
+		cmocka_unit_test(test_mmg_twin),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
