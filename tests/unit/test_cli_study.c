@@ -156,6 +156,12 @@ static void refusals(void **state)
 	assert_non_null(strstr(out, "SHIP:KIND"));
 	assert_int_equal(sh("%s study clearance %s --failure Z:rudder_jam -o %s", a, sc, d), 2);
 	assert_non_null(strstr(out, "no ship \"Z\""));
+	/* a failure of one of two: the side is the last part, and a ship with one is refused */
+	assert_int_equal(sh("%s study clearance %s --failure A:shaft_loss:starboard -o %s", a, sc, d), 2);
+	assert_non_null(strstr(out, "needs a ship with two shafts"));
+	assert_int_equal(sh("%s study clearance %s --failure A:shaft_loss:1000s:2000s:toward -o %s", a,
+	                    tu_src("scenarios/library/unrep-shaft-loss.yaml"), d), 2);
+	assert_non_null(strstr(out, "side: port or starboard"));
 	assert_int_equal(sh("%s study clearance", a), 1);
 	assert_false(exists(d, ""));
 }
