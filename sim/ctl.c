@@ -127,7 +127,7 @@ int ctl_divergence_note(struct ctl_course *k, double t, double psi_d, double psi
 	k->t_diverged = t;
 	ab_format(note->kind, sizeof note->kind, "divergence");
 	note->value = ctl_ssa(psi_d - psi);
-	ab_format(note->text, sizeof note->text, "heading error beyond %.0f deg: the autopilot has lost the ship",
+	ab_format(note->text, sizeof note->text, "heading error beyond %.0f deg (the autopilot has lost the ship)",
 	          CTL_DIVERGENCE / AB_DEG);
 	return CTL_ROOT_NOTE;
 }

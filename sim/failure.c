@@ -79,17 +79,17 @@ static void begin_one_of_two(struct failure_state *s, const struct ctl_failures 
 	if (kind == FAILURE_SHAFT) {
 		s->trail = 1u << w;
 		*value = x[SX_N];
-		ab_format(text, n, "the %s shaft is lost: its screw trails, the %s one keeps its order", one, other);
+		ab_format(text, n, "the %s shaft is lost (its screw trails; the %s one keeps its order)", one, other);
 	} else if (kind == FAILURE_ONE_JAM) {
 		s->held = 1u << w;
 		s->one_hold = isfinite(f->one_rudder_jam_angle) ? f->one_rudder_jam_angle : x[SX_DELTA];
 		*value = s->one_hold;
-		ab_format(text, n, "the %s rudder jams at %+.1f deg, the %s one still answers", one, s->one_hold / AB_DEG,
+		ab_format(text, n, "the %s rudder jams at %+.1f deg (the %s one still answers)", one, s->one_hold / AB_DEG,
 		          other);
 	} else {
 		s->gone = 1u << w;
 		*value = x[SX_DELTA];
-		ab_format(text, n, "the %s rudder is lost, the %s one still answers", one, other);
+		ab_format(text, n, "the %s rudder is lost (the %s one still answers)", one, other);
 	}
 }
 
