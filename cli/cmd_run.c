@@ -170,9 +170,11 @@ int cmd_run(struct cli *c, int argc, char **argv)
 	}
 	if (c->verbosity > 0 && r.ran && s != AB_ENOMEM && (rc == CLI_OK || rc == CLI_CRITERION || s == AB_ENUM)) {
 		const char *how = s == AB_CONTACT ? "stopped at contact" : s < 0 ? "failed" : "completed";
+		/* an UNREP that never came alongside says so */
+		const char *alongside = sc->has_unrep && isnan(r.m.time_to_station) ? "; never on station" : "";
 		if (sc->nships > 1)
-			fprintf(stderr, "abeam: %s: %s at %.0f s; least clearance %.1f m at %.0f s; written to %s/\n",
-			        sc->name, how, r.m.duration, r.m.min_clearance, r.m.min_clearance_time, dir);
+			fprintf(stderr, "abeam: %s: %s at %.0f s%s; least clearance %.1f m at %.0f s; written to %s/\n",
+			        sc->name, how, r.m.duration, alongside, r.m.min_clearance, r.m.min_clearance_time, dir);
 		else
 			fprintf(stderr, "abeam: %s: %s at %.0f s (one ship); written to %s/\n", sc->name, how, r.m.duration,
 			        dir);

@@ -170,6 +170,8 @@ static void unrep_roots(const struct ctl_cfg *c, const struct ctl_view *v, const
 	const double *a = v->x[c->self];
 	g[0] = m->phase == APPROACH ? e - c->unrep.decel_distance : 1.0;
 	g[1] = m->phase == DECEL ? e - STATION_BAND : 1.0;
+	/* stays t - t_dis, > 0, after a disengaging time that came before the station: no
+	 * second crossing, so a station reached later is kept to the end */
 	g[2] = m->phase <= STATION && isfinite(c->unrep.disengage_time) ? v->t - c->unrep.disengage_time : -1.0;
 	g[3] = m->phase == DISENGAGE ? hypot(a[SX_U], a[SX_V]) - guide_speed(c, v) - c->unrep.breakaway_speed : -1.0;
 	double dint;
@@ -185,12 +187,22 @@ static int unrep_on_root(const struct ctl_cfg *c, const struct ctl_view *v, doub
 		return ctl_divergence_note(&m->course, v->t, unrep_desired(c, v, xc, m, &dint), v->x[c->self][SX_PSI], dir,
 		                           note);
 	}
+	if (which == 2 && dir > 0 && m->phase < STATION) {
+		/* the disengaging time has come before the station: no station, so nothing to
+		 * disengage from; the ship goes on to the station it is making for */
+		ab_format(note->kind, sizeof note->kind, "no_station");
+		note->value = m->phase;
+		ab_format(note->text, sizeof note->text,
+		          "disengaging time reached before station (still %s, separation %.1f m): no disengaging",
+		          phase_names[m->phase], separation_error(c, v));
+		return CTL_ROOT_NOTE;
+	}
 	int next = -1;
 	if (which == 0 && dir < 0 && m->phase == APPROACH)
 		next = DECEL;
 	else if (which == 1 && dir < 0 && m->phase == DECEL)
 		next = STATION;
-	else if (which == 2 && dir > 0 && m->phase <= STATION)
+	else if (which == 2 && dir > 0 && m->phase == STATION)
 		next = DISENGAGE;
 	else if (which == 3 && dir > 0 && m->phase == DISENGAGE)
 		next = BREAKAWAY;

@@ -57,12 +57,16 @@ static void test_every_law(void **state)
 		for (size_t i = 0; i < trace_nsamples(tr); i++) {
 			const struct world_ship_sample *w = &s[i].s[0];
 			assert_true(isfinite(w->o.delta) && isfinite(w->o.n));
-			/* the gear's limits hold whatever the law orders (1e-12: round-off; the rate over
-			 * a sample, where the gear can run at its limit for the whole second: the
-			 * integrator's relative tolerance on the angle, WORLD_RTOL of the largest) */
+			/* the gear's limits hold whatever the law orders (1e-12: round-off). The rate over
+			 * a sample, where the gear can run at its limit for the whole second, within 1e-6
+			 * rad: the samples are the integrator's interpolant within a step, and across the
+			 * kinks where the gear starts or stops running at its limit (marked, not restarted:
+			 * docs/theory/integration.md §3) it departs from the solution by up to 3.0e-7 rad
+			 * here (measured, the UNREP law's rudder swinging at 282-287 s); 1e-6 rad is 6e-5
+			 * deg, below any gear's resolution */
 			assert_true(fabs(w->x[SX_DELTA]) <= sd->rudder.max_angle + 1e-12);
 			if (i > 0)
-				assert_true(fabs(w->x[SX_DELTA] - prev) <= sd->rudder.max_rate * 1.0 + WORLD_RTOL * sd->rudder.max_angle);
+				assert_true(fabs(w->x[SX_DELTA] - prev) <= sd->rudder.max_rate * 1.0 + 1e-6);
 			prev = w->x[SX_DELTA];
 		}
 		trace_destroy(tr);

@@ -442,9 +442,21 @@ static void test_unreachable_station(void **state)
 	struct ship_def *sd = tu_mariner("slender_body");
 	struct world_config *cfg = unrep_calm(sd, 0.0, 10 * KN, 1200.0);
 	cfg->ship[1].u0 = 12 * KN;
+	/* a disengaging time inside the run: with no station there is nothing to disengage
+	 * from, so no phase event fires, and the time is noted once */
+	cfg->ship[0].ctl.unrep.disengage_time = 600.0;
 	trace *tr = tu_world_run(cfg, NULL, NULL);
-	for (size_t i = 0; i < trace_nevents(tr); i++)
-		assert_string_not_equal(trace_events(tr)[i].kind, "phase");
+	int noted = 0;
+	for (size_t i = 0; i < trace_nevents(tr); i++) {
+		const struct world_event *e = &trace_events(tr)[i];
+		assert_string_not_equal(e->kind, "phase");
+		if (!strcmp(e->kind, "no_station")) {
+			noted++;
+			tu_assert_near(e->t, 600.0, 1e-6); /* 1e-6 s: the root's location */
+			assert_non_null(strstr(e->text, "disengaging time reached before station (still approach"));
+		}
+	}
+	assert_int_equal(noted, 1);
 	const struct world_sample *s = trace_samples(tr), *last = &s[trace_nsamples(tr) - 1];
 	assert_true(last->t == 1200.0);
 	double opened = sep_error(last->s[0].x, last->s[1].x) - sep_error(s[0].s[0].x, s[0].s[1].x);
