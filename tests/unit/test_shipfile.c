@@ -645,7 +645,7 @@ static void test_coefficient_form(void **state)
 		fail_msg("volume error %g at 41 stations, %g at 81: not converging", e41, e81);
 	tu_assert_near(s81.lcb, -2.0, 0.25 * fabs(s41.lcb + 2.0) + 1e-12);
 	/* the LCB defaults to the lcg, as it must for an even keel */
-	char no_lcb[4096];
+	char no_lcb[8192];
 	snprintf(no_lcb, sizeof no_lcb, "%s", variant_of(planner, "    lcb: -2 m\n", ""));
 	ab_error err;
 	const char *path;
@@ -727,13 +727,13 @@ static void test_plausibility(void **state)
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		const struct bad *b = &cases[i];
 		if (strstr(b->to, "# 10117 t")) {
-			char t[4096];
+			char t[8192];
 			snprintf(t, sizeof t, "%s", variant_of(good, "  displacement: 7000 t\n", "  displacement: 10117 t\n"));
 			struct bad c = *b;
 			c.to = "[94 m^2, 94 m^2, 94 m^2, 94 m^2, 94 m^2]";
 			expect_bad_in(t, &c, i);
 		} else if (strstr(b->to, "# kg")) {
-			char t[4096];
+			char t[8192];
 			snprintf(t, sizeof t, "%s", variant_of(good, "  displacement: 7000 t\n", "  displacement: 7000 kg\n"));
 			struct bad c = *b;
 			c.to = "    form: parabolic\n    midship_area: 94 m^2\n";
@@ -743,9 +743,9 @@ static void test_plausibility(void **state)
 		}
 	}
 	/* a narrow hull whose sections fit its beam, with a negative GM: L/B = 12.5 names the beam */
-	char narrow[4096];
+	char narrow[8192];
 	snprintf(narrow, sizeof narrow, "%s", variant_of(good, "  beam: 16 m\n", "  beam: 8 m\n"));
-	char t2[4096];
+	char t2[8192];
 	snprintf(t2, sizeof t2, "%s", variant_of(narrow, "  displacement: 7000 t\n", "  displacement: 3500 t\n"));
 	const struct bad nb = {area, "[0 m^2, 40 m^2, 47 m^2, 40 m^2, 0 m^2]", 4, 9, "particulars.beam",
 	                       "BM = I_T/V is small because the beam is small"};
@@ -815,7 +815,7 @@ static void test_defaults_and_warnings(void **state)
 		fail_msg("%s", e.msg);
 	assert_int_equal(sd->source.nwarnings, 0);
 	/* no kxx, no kzz: 0.40 B and 0.25 L, announced at the particulars' first key */
-	char t[4096];
+	char t[8192];
 	snprintf(t, sizeof t, "%s", variant_of(planner, "  kxx: 6.1 m\n  kzz: 33.75 m\n", ""));
 	if (load_text(t, sd, &e, &path))
 		fail_msg("%s", e.msg);
