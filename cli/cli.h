@@ -66,6 +66,11 @@ int cli_quantity(const char *cmd, const char *opt, const char *text, units_dim d
 int cli_quantities(const char *cmd, const char *opt, const char *text, char sep, size_t n, units_dim dim,
                    const char *suggested_unit, double *out);
 
+/* Prints every error of a load on stderr, one a line as cli_report does ("abeam:
+ * file:line:column: field: message"), then "abeam: N errors" when there are more than
+ * one, and returns the exit code of e (the first; all may be NULL or empty: e alone). */
+int cli_report_all(const struct cli *c, const ab_error *e, const struct schema_errors *all);
+
 /* Prints a warning on stderr ("abeam: warning: file:line:column: field: message"),
  * unless -q. */
 void cli_warn(const struct cli *c, const ab_error *w);

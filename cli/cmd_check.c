@@ -119,10 +119,11 @@ static int check_ship(struct cli *c, const char *path, const struct cli_sets *se
 		return cli_nomem(c);
 	ab_error err;
 	ab_error_clear(&err);
-	ab_status s = shipfile_load(path, sets->set, sets->n, true, sd, &err);
+	struct schema_errors all = {0};
+	ab_status s = shipfile_load_all(path, sets->set, sets->n, true, sd, &all, &err);
 	if (s) {
 		free(sd);
-		return cli_report(c, &err);
+		return cli_report_all(c, &err, &all);
 	}
 	printf("# %s: a %s, valid%s\n", path, sd->source.hull_only ? "hull-form-only ship file" : "ship file",
 	       sd->source.nwarnings ? " (with warnings, on stderr)" : "");
@@ -142,10 +143,11 @@ static int check_scenario(struct cli *c, const char *path, const struct cli_sets
 		return cli_nomem(c);
 	ab_error err;
 	ab_error_clear(&err);
-	ab_status s = scenario_load(path, sets->set, sets->n, sc, &err);
+	struct schema_errors all = {0};
+	ab_status s = scenario_load_all(path, sets->set, sets->n, sc, &all, &err);
 	if (s) {
 		free(sc);
-		return cli_report(c, &err);
+		return cli_report_all(c, &err, &all);
 	}
 	printf("# %s: a scenario file, valid%s\n", path, sc->nwarnings ? " (with warnings, on stderr)" : "");
 	for (int i = 0; i < sc->nwarnings; i++)

@@ -573,7 +573,8 @@ int cmd_maneuver(struct cli *c, int argc, char **argv)
 	}
 	ab_error err;
 	ab_error_clear(&err);
-	ab_status s = shipfile_load(o.ship, o.sets.set, o.sets.n, false, sd, &err);
+	struct schema_errors all = {0}; /* every error of the file; empty when it loaded */
+	ab_status s = shipfile_load_all(o.ship, o.sets.set, o.sets.n, false, sd, &all, &err);
 	for (int i = 0; s == AB_OK && i < sd->source.nwarnings; i++)
 		cli_warn(c, &sd->source.warnings[i]);
 	if (s == AB_OK && !strcmp(o.kind, "step")) {
@@ -591,7 +592,7 @@ int cmd_maneuver(struct cli *c, int argc, char **argv)
 	struct maneuver_result r;
 	if (s == AB_OK)
 		s = maneuver_run(sd, &m, tr, &r, &err);
-	rc = s ? cli_report(c, &err) : report(c, &o, sd, &m, &r, tr);
+	rc = s ? cli_report_all(c, &err, &all) : report(c, &o, sd, &m, &r, tr);
 	free(sd);
 	trace_destroy(tr);
 	return rc;

@@ -267,8 +267,9 @@ static int plan_main(struct cli *c, int argc, char **argv)
 	ab_error_clear(&err);
 	plan *pl = NULL;
 	outfile_dir *d = NULL, *subs[2] = {NULL, NULL};
-	if (scenario_load(o.file, o.sets.set, o.sets.n, sc, &err) != AB_OK)
-		rc = cli_report(c, &err);
+	struct schema_errors all = {0};
+	if (scenario_load_all(o.file, o.sets.set, o.sets.n, sc, &all, &err) != AB_OK)
+		rc = cli_report_all(c, &err, &all);
 	for (int i = 0; !rc && i < sc->nwarnings; i++)
 		cli_warn(c, &sc->warnings[i]);
 	const struct backend *extra = NULL;

@@ -140,7 +140,8 @@ int cmd_run(struct cli *c, int argc, char **argv)
 	}
 	ab_error err;
 	ab_error_clear(&err);
-	ab_status s = scenario_load(o.file, o.sets.set, o.sets.n, sc, &err);
+	struct schema_errors all = {0}; /* every error of the file; empty when it loaded */
+	ab_status s = scenario_load_all(o.file, o.sets.set, o.sets.n, sc, &all, &err);
 	for (int i = 0; s == AB_OK && i < sc->nwarnings; i++)
 		cli_warn(c, &sc->warnings[i]);
 	struct folder fo = {dir, o.force, NULL};
@@ -156,7 +157,7 @@ int cmd_run(struct cli *c, int argc, char **argv)
 		/* refused, or out of memory (the trace is incomplete): nothing is written, and a
 		 * folder made for the run is taken back */
 		outfile_dir_abandon(fo.d);
-		rc = cli_report(c, &err);
+		rc = cli_report_all(c, &err, &all);
 	} else {
 		rc = write_all(c, &o, &fo, sc, tr, without, &r, s, &err);
 		if (!rc && s < 0)

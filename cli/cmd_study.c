@@ -612,8 +612,9 @@ int cmd_study(struct cli *c, int argc, char **argv)
 	ab_error_clear(&err);
 	study *st = NULL;
 	outfile_dir *d = NULL, *subs[2] = {NULL, NULL};
-	if (!rc && scenario_load(o.file, all->set, all->n, sc, &err) != AB_OK)
-		rc = cli_report(c, &err);
+	struct schema_errors errs = {0};
+	if (!rc && scenario_load_all(o.file, all->set, all->n, sc, &errs, &err) != AB_OK)
+		rc = cli_report_all(c, &err, &errs);
 	for (int i = 0; !rc && i < sc->nwarnings; i++)
 		cli_warn(c, &sc->warnings[i]);
 	const struct backend *extra = NULL;

@@ -37,6 +37,19 @@ int cli_report(const struct cli *c, const ab_error *e)
 	return cli_exit_code(e->status);
 }
 
+int cli_report_all(const struct cli *c, const ab_error *e, const struct schema_errors *all)
+{
+	if (!all || all->n < 2)
+		return cli_report(c, e);
+	for (int i = 0; i < all->n; i++)
+		(void)cli_report(c, &all->list[i]);
+	if (all->capped)
+		fprintf(stderr, "abeam: %d errors (the most reported at once; fix these and check again)\n", all->n);
+	else
+		fprintf(stderr, "abeam: %d errors\n", all->n);
+	return cli_exit_code(e->status);
+}
+
 int cli_nomem(const struct cli *c)
 {
 	if (c && c->progress)

@@ -1134,6 +1134,12 @@ double scenario_wave_length(const struct scenario *sc, double *omega)
 ab_status scenario_load(const char *path, const struct shipfile_set *sets, size_t nsets, struct scenario *out,
                         ab_error *err)
 {
+	return scenario_load_all(path, sets, nsets, out, NULL, err);
+}
+
+ab_status scenario_load_all(const char *path, const struct shipfile_set *sets, size_t nsets, struct scenario *out,
+                            struct schema_errors *all, ab_error *err)
+{
 	ytree *t = ytree_create();
 	struct scenario *sc = ab_calloc(1, sizeof *sc);
 	ab_status s = (t && sc) ? AB_OK : ab_fail(err, AB_ENOMEM, "out of memory");
@@ -1143,8 +1149,9 @@ ab_status scenario_load(const char *path, const struct shipfile_set *sets, size_
 		s = shipfile_apply_set(t, &sets[i], err);
 	if (s == AB_OK) {
 		schema_defaults(&scenario_schema, sc);
-		s = schema_bind(&scenario_schema, sc, ytree_root(t), "", false, err);
+		s = schema_bind_all(&scenario_schema, sc, ytree_root(t), "", false, all, err);
 	}
+	/* across fields only when every field passed (see shipfile_load_all) */
 	if (s == AB_OK)
 		s = schema_check(&scenario_schema, sc, ytree_root(t), "", err);
 	if (s == AB_OK)

@@ -228,6 +228,13 @@ void scenario_place(struct scenario *sc);
 AB_NODISCARD ab_status scenario_load(const char *path, const struct shipfile_set *sets, size_t nsets,
                                      struct scenario *out, ab_error *err);
 
+/* As scenario_load, reporting every independent error of the scenario file at once
+ * (each added to all, which may be NULL; *err holds the first; see schema_bind_all). A
+ * ship file an entry names stops at its first error, as does every check across fields,
+ * which runs only when every field passed. */
+AB_NODISCARD ab_status scenario_load_all(const char *path, const struct shipfile_set *sets, size_t nsets,
+                                         struct scenario *out, struct schema_errors *all, ab_error *err);
+
 /* Whether path is a ship file or a scenario, from its top-level keys. */
 AB_NODISCARD ab_status scenario_sniff(const char *path, int *kind, ab_error *err);
 

@@ -5,7 +5,9 @@
  * Layer 6 (scenarios). Walks a schema and a ytree side by side. Every error names the
  * file, line and column of the offending text and the dotted path of the field. Nothing
  * is stored into the caller's struct that has not been validated field by field; the
- * loaders bind into a scratch copy and publish it only when everything passed.
+ * loaders bind into a scratch copy and publish it only when everything passed. Given a
+ * struct schema_errors, the binder goes on past an input error to the next key and
+ * gathers every independent one (up to SCHEMA_MAX_ERRORS), like a compiler.
  * Must not print.
  */
 #include "schema.h"
@@ -80,6 +82,37 @@ static void fmt_qty(char *buf, size_t n, double v, units_dim d)
 		snprintf(buf, n, "%.10g 1/s^2 (%.6g rpm/s)", v, v * 60.0);
 	else
 		snprintf(buf, n, "%.10g %s", v, sym);
+}
+
+bool schema_errors_add(struct schema_errors *all, const ab_error *e)
+{
+	if (!all)
+		return false;
+	if (all->n >= SCHEMA_MAX_ERRORS) {
+		all->capped = 1;
+		return false;
+	}
+	if (e)
+		all->list[all->n] = *e;
+	else
+		ab_error_clear(&all->list[all->n]);
+	all->n++;
+	if (all->n < SCHEMA_MAX_ERRORS)
+		return true;
+	all->capped = 1;
+	return false;
+}
+
+/* After a call that failed with st, whether binding goes on: only for an input error
+ * while collecting and the list not full. The error in err is added unless the call
+ * added its own (the count is no longer n0). */
+static bool go_on(struct schema_errors *all, int n0, ab_status st, const ab_error *err)
+{
+	if (!all || st != AB_EINPUT)
+		return false;
+	if (all->n == n0)
+		return schema_errors_add(all, err);
+	return all->n < SCHEMA_MAX_ERRORS;
 }
 
 /* The i-th name of an enumeration, NULL past the last: its list, or its registry's. */
@@ -340,11 +373,14 @@ static ab_status bind_path(const schema_field *f, void *obj, const ynode *v, con
 }
 
 static ab_status bind_dict(const schema_field *f, void *obj, const ynode *v, const char *path, bool partial,
-                           ab_error *err);
+                           struct schema_errors *all, ab_error *err);
+static ab_status bind_map(const schema *s, void *obj, const ynode *node, const char *prefix, bool partial,
+                          struct schema_errors *all, ab_error *err);
 
 /* A list of mappings: every entry from its defaults, bound whole (the list replaces
  * what was there: an override gives the whole list). */
-static ab_status bind_list(const schema_field *f, void *obj, const ynode *v, const char *path, ab_error *err)
+static ab_status bind_list(const schema_field *f, void *obj, const ynode *v, const char *path,
+                           struct schema_errors *all, ab_error *err)
 {
 	if (v->kind != YN_SEQ)
 		return ab_fail_at(err, AB_EINPUT, v->file, v->line, v->col, path, "expected a list of %s entries like "
@@ -353,20 +389,24 @@ static ab_status bind_list(const schema_field *f, void *obj, const ynode *v, con
 		return ab_fail_at(err, AB_EINPUT, v->file, v->line, v->col, path, "more than %zu entries (%zu given)",
 		                  f->size, v->n);
 	char *base = at(obj, f->offset);
+	ab_status failed = AB_OK;
 	for (size_t i = 0; i < v->n; i++) {
 		char ipath[PATHLEN + 16];
 		snprintf(ipath, sizeof ipath, "%s[%zu]", path, i);
 		schema_defaults(f->sub, base + i * f->stride);
-		ab_status s = schema_bind(f->sub, base + i * f->stride, v->items[i], ipath, false, err);
-		if (s)
+		int n0 = all ? all->n : 0;
+		ab_status s = bind_map(f->sub, base + i * f->stride, v->items[i], ipath, false, all, err);
+		if (s && !go_on(all, n0, s, err))
 			return s;
+		if (s)
+			failed = s;
 	}
 	*(size_t *)at(obj, f->count_offset) = v->n;
-	return AB_OK;
+	return failed;
 }
 
 static ab_status bind_field(const schema_field *f, void *obj, const ynode *v, const char *path, bool partial,
-                            ab_error *err)
+                            struct schema_errors *all, ab_error *err)
 {
 	void *p = at(obj, f->offset);
 	ab_status s;
@@ -417,10 +457,10 @@ static ab_status bind_field(const schema_field *f, void *obj, const ynode *v, co
 		return AB_OK;
 	case ST_PATH: return bind_path(f, obj, v, path, err);
 	case ST_ENUM: return bind_enum(f, obj, v, path, err);
-	case ST_MAP: return schema_bind(f->sub, p, v, path, partial, err);
+	case ST_MAP: return bind_map(f->sub, p, v, path, partial, all, err);
 	case ST_ARRAY: return bind_array(f, obj, v, path, err);
-	case ST_DICT: return bind_dict(f, obj, v, path, partial, err);
-	case ST_LIST: return bind_list(f, obj, v, path, err);
+	case ST_DICT: return bind_dict(f, obj, v, path, partial, all, err);
+	case ST_LIST: return bind_list(f, obj, v, path, all, err);
 	}
 	return ab_fail(err, AB_EUSAGE, "bad schema field type");
 }
@@ -436,20 +476,26 @@ static bool valid_name(const char *s)
 }
 
 static ab_status bind_dict(const schema_field *f, void *obj, const ynode *v, const char *path, bool partial,
-                           ab_error *err)
+                           struct schema_errors *all, ab_error *err)
 {
 	if (v->kind != YN_MAP)
 		return ab_fail_at(err, AB_EINPUT, v->file, v->line, v->col, path,
 		                  "expected a mapping of names to entries");
 	size_t *count = at(obj, f->count_offset);
 	char *base = at(obj, f->offset);
+	ab_status failed = AB_OK;
 	for (size_t i = 0; i < v->n; i++) {
 		const struct ypair *pr = &v->pairs[i];
 		char epath[PATHLEN];
 		join(epath, path, pr->key);
-		if (!valid_name(pr->key))
-			return ab_fail_at(err, AB_EINPUT, pr->value->file, pr->key_line, pr->key_col, epath,
-			                  "a name must be 1 to %d letters, digits, '_' or '-'", SCHEMA_KEYLEN - 1);
+		int n0 = all ? all->n : 0;
+		if (!valid_name(pr->key)) {
+			failed = ab_fail_at(err, AB_EINPUT, pr->value->file, pr->key_line, pr->key_col, epath,
+			                    "a name must be 1 to %d letters, digits, '_' or '-'", SCHEMA_KEYLEN - 1);
+			if (!go_on(all, n0, failed, err))
+				return failed;
+			continue;
+		}
 		char *entry = NULL;
 		for (size_t k = 0; k < *count; k++)
 			if (strcmp(base + k * f->stride, pr->key) == 0)
@@ -463,17 +509,24 @@ static ab_status bind_dict(const schema_field *f, void *obj, const ynode *v, con
 			ab_strlcpy(entry, pr->key, SCHEMA_KEYLEN);
 			(*count)++;
 		}
-		ab_status s = schema_bind(f->sub, entry, pr->value, epath, partial, err);
-		if (s)
+		ab_status s = bind_map(f->sub, entry, pr->value, epath, partial, all, err);
+		if (s && !go_on(all, n0, s, err))
 			return s;
+		if (s)
+			failed = s;
 	}
+	if (failed)
+		return failed;
 	if (*count == 0 && !partial)
 		return ab_fail_at(err, AB_EINPUT, v->file, v->line, v->col, path, "no entries");
 	return AB_OK;
 }
 
-static ab_status check_required(const schema *s, const ynode *map, const char *prefix, ab_error *err)
+/* Every required key map lacks (each noted when collecting). */
+static ab_status check_required(const schema *s, const ynode *map, const char *prefix, struct schema_errors *all,
+                                ab_error *err)
 {
+	ab_status failed = AB_OK;
 	for (size_t i = 0; i < s->nfields; i++) {
 		const schema_field *f = &s->fields[i];
 		if (!(f->flags & SF_REQUIRED) || ytree_get(map, f->key))
@@ -482,11 +535,22 @@ static ab_status check_required(const schema *s, const ynode *map, const char *p
 		join(path, prefix, f->key);
 		if (f->type == ST_QTY || f->type == ST_ARRAY)
 			units_dim_describe(f->dim, what, sizeof what);
-		return ab_fail_at(err, AB_EINPUT, map->file, map->line, map->col, path,
-		                  "missing required key \"%s\"%s%s%s%s%s", f->key, what[0] ? " (" : "", what,
-		                  f->doc ? ": " : "", f->doc ? f->doc : "", what[0] ? ")" : "");
+		int n0 = all ? all->n : 0;
+		failed = ab_fail_at(err, AB_EINPUT, map->file, map->line, map->col, path,
+		                    "missing required key \"%s\"%s%s%s%s%s", f->key, what[0] ? " (" : "", what,
+		                    f->doc ? ": " : "", f->doc ? f->doc : "", what[0] ? ")" : "");
+		if (!go_on(all, n0, failed, err))
+			return failed;
 	}
-	return s->base && !s->base_preloaded ? check_required(s->base, map, prefix, err) : AB_OK;
+	if (s->base && !s->base_preloaded) {
+		int n0 = all ? all->n : 0;
+		ab_status st = check_required(s->base, map, prefix, all, err);
+		if (st && (!all || all->n == n0))
+			return st; /* stopped (not collecting, or the list is full) */
+		if (st)
+			failed = st;
+	}
+	return failed;
 }
 
 /* The variant of s that node asks for (its `key`, or the one obj holds when absent); obj
@@ -525,8 +589,10 @@ static const schema *choose(const schema *s, void *obj, const ynode *node, const
 	return v->at(want);
 }
 
-ab_status schema_bind(const schema *s, void *obj, const ynode *node, const char *prefix, bool partial,
-                      ab_error *err)
+/* Binds one mapping; with all, every independent error below it is added to all and
+ * the status is AB_EINPUT when any was (err then holds the last). */
+static ab_status bind_map(const schema *s, void *obj, const ynode *node, const char *prefix, bool partial,
+                          struct schema_errors *all, ab_error *err)
 {
 	if (s->variants && node->kind == YN_MAP && !(s = choose(s, obj, node, prefix, partial, err)))
 		return AB_EINPUT;
@@ -540,20 +606,48 @@ ab_status schema_bind(const schema *s, void *obj, const ynode *node, const char 
 		if (st)
 			return st;
 	}
+	ab_status failed = AB_OK;
 	for (size_t i = 0; i < node->n; i++) {
 		const struct ypair *pr = &node->pairs[i];
 		void *objp;
 		bool in_base = false;
 		const schema_field *f = find_field_in(s, obj, pr->key, &objp, &in_base);
-		if (!f)
-			return unknown_key(s, pr, prefix, err);
-		char path[PATHLEN];
-		join(path, prefix, pr->key);
-		ab_status st = bind_field(f, objp, pr->value, path, partial || (in_base && s->base_preloaded), err);
-		if (st)
+		int n0 = all ? all->n : 0;
+		ab_status st;
+		if (!f) {
+			st = unknown_key(s, pr, prefix, err);
+		} else {
+			char path[PATHLEN];
+			join(path, prefix, pr->key);
+			st = bind_field(f, objp, pr->value, path, partial || (in_base && s->base_preloaded), all, err);
+		}
+		if (st && !go_on(all, n0, st, err))
 			return st;
+		if (st)
+			failed = st;
 	}
-	return partial ? AB_OK : check_required(s, node, prefix, err);
+	if (partial)
+		return failed;
+	ab_status st = check_required(s, node, prefix, all, err);
+	return st ? st : failed;
+}
+
+ab_status schema_bind(const schema *s, void *obj, const ynode *node, const char *prefix, bool partial,
+                      ab_error *err)
+{
+	return bind_map(s, obj, node, prefix, partial, NULL, err);
+}
+
+ab_status schema_bind_all(const schema *s, void *obj, const ynode *node, const char *prefix, bool partial,
+                          struct schema_errors *all, ab_error *err)
+{
+	int n0 = all ? all->n : 0;
+	ab_status st = bind_map(s, obj, node, prefix, partial, all, err);
+	if (st && all && all->n == n0)
+		(void)schema_errors_add(all, err); /* stopped before noting it (the list was full, or not an input error) */
+	if (st && all && all->n > 0 && err && err->status == AB_EINPUT && st == AB_EINPUT)
+		*err = all->list[0];
+	return st;
 }
 
 /* ---- checks ------------------------------------------------------------------------- */

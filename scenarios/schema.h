@@ -108,6 +108,31 @@ void schema_defaults(const schema *s, void *obj);
 AB_NODISCARD ab_status schema_bind(const schema *s, void *obj, const ynode *node, const char *prefix,
                                    bool partial, ab_error *err);
 
+/* The most errors one load reports at once (docs/input-files.md, "Errors"). */
+#define SCHEMA_MAX_ERRORS 20
+
+/* Every independent error of one load, in the order the binder finds them (file order;
+ * a mapping's missing keys after its keys). list[0] is the error the loader's ab_error
+ * holds, so a caller that reads only the ab_error sees the first error, as before.
+ * Initialise with {0}. */
+struct schema_errors {
+	int n;                            /* [-] entries of list */
+	int capped;                       /* [-] 1: the list filled up; the file may hold more */
+	ab_error list[SCHEMA_MAX_ERRORS]; /* each with its own file, line, column and field */
+};
+
+/* Adds a copy of e (NULL: a cleared entry) to all; false when all is NULL or full (then
+ * capped is set), i.e. when a collecting caller should stop. */
+bool schema_errors_add(struct schema_errors *all, const ab_error *e);
+
+/* As schema_bind, going on past each input error (a value that fails its parse, unit or
+ * range check, an unknown key, a missing required key, an entry that is not a mapping)
+ * to the next key, adding each to all, until SCHEMA_MAX_ERRORS; any other failure
+ * (AB_EIO, AB_ENOMEM) stops at once. On failure *err is all->list[0]. all may be NULL
+ * (then: schema_bind). */
+AB_NODISCARD ab_status schema_bind_all(const schema *s, void *obj, const ynode *node, const char *prefix,
+                                       bool partial, struct schema_errors *all, ab_error *err);
+
 /* Runs the check functions of every mapping below s, innermost first. root is the tree
  * the struct was bound from (for positions); it may be NULL. */
 AB_NODISCARD ab_status schema_check(const schema *s, void *obj, const ynode *root, const char *prefix,

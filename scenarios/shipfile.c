@@ -330,6 +330,13 @@ static void scale_offsets(struct ship_offsets *o, double lambda)
 
 static const char *const form_names[] = {"table", "parabolic", "coefficients", NULL};
 
+/* Every way to give a hull form, for the messages of a ship file that gives none. */
+#define HULL_WAYS                                                                                                \
+	"a hull form is a `sectional_area:` table (lists `x` and `area`, stern first), or `sectional_area: {form: "  \
+	"parabolic}` with its midship_area and/or displacement (exponent, stations optional), or `sectional_area: "   \
+	"{form: coefficients}` with cb, cp, cm, cwp, lcb (those the others give may be left out), or the section "   \
+	"`offsets:` (docs/input-files.md)"
+
 /* The coefficient form's keys belong to it alone, and it takes no table nor parabola keys. */
 static ab_status check_coefficients(const struct ship_hull *h, const ynode *node, const char *path, ab_error *err)
 {
@@ -367,6 +374,8 @@ static ab_status check_sections(void *obj, const ynode *node, const char *path, 
 		return schema_fail(err, node, path, "form", "midship_area and exponent need `form: parabolic`");
 	if (!node && s->n == 0)
 		return AB_OK; /* no table: the offsets give it, or check_ship asks for the hull */
+	if (s->n == 0 && node && !ytree_get(node, "x") && !ytree_get(node, "area"))
+		return schema_fail(err, node, path, NULL, "no hull form here; " HULL_WAYS);
 	if (s->n < 3)
 		return schema_fail(err, node, path, "x",
 		                   "a sectional-area table needs at least 3 stations (x and area), got %zu", s->n);
@@ -453,7 +462,7 @@ static ab_status check_hull(void *obj, const ynode *node, const char *path, ab_e
 	    h->off.n == 0 && h->form.form == SHIP_FORM_TABLE)
 		return schema_fail(err, node, path, "sectional_area",
 		                   "missing required key \"sectional_area\" (the sectional-area curve), or give the "
-		                   "section `offsets:`");
+		                   "section `offsets:`; " HULL_WAYS);
 	return AB_OK;
 }
 
@@ -773,7 +782,7 @@ static ab_status check_ship(void *obj, const ynode *node, const char *path, ab_e
 	if (s)
 		return s;
 	if (sd->hull.sec.n == 0 && sd->hull.off.n == 0 && sd->hull.form.form == SHIP_FORM_TABLE)
-		return schema_fail(err, node, path, "hull", "missing the `hull:` with its `sectional_area:` or `offsets:`");
+		return schema_fail(err, node, path, "hull", "missing the `hull:` with the hull form; " HULL_WAYS);
 	return AB_OK;
 }
 
@@ -833,7 +842,7 @@ static ab_status check_hull_only(void *obj, const ynode *node, const char *path,
 	if (node && !ytree_get(node, "sectional_area") && !ytree_get(node, "offsets"))
 		return schema_fail(err, node, path, "sectional_area",
 		                   "missing required key \"sectional_area\" (the sectional-area curve), or give the "
-		                   "section `offsets:`");
+		                   "section `offsets:`; " HULL_WAYS);
 	char opath[96];
 	snprintf(opath, sizeof opath, "%s%soffsets", path, path[0] ? "." : "");
 	ab_status s = check_offsets(sd, node ? ytree_get(node, "offsets") : NULL, node, opath, err);
@@ -877,19 +886,22 @@ static bool is_hull_only(const ynode *root)
 	return ytree_get(root, "ship") && !ytree_get(root, "particulars");
 }
 
-ab_status shipfile_bind_tree(const ynode *root, int depth, struct ship_def *sd, ab_error *err)
+/* shipfile_bind_tree, adding every independent error of root's own file to all (may be
+ * NULL); a base ship that fails stops there, with its first error. */
+static ab_status bind_tree(const ynode *root, int depth, struct ship_def *sd, struct schema_errors *all,
+                           ab_error *err)
 {
 	const ynode *dn = ytree_get(root, "derive");
 	if (!dn) {
 		schema_defaults(&shipfile_schema, sd);
-		return schema_bind(&shipfile_schema, sd, root, "", false, err);
+		return schema_bind_all(&shipfile_schema, sd, root, "", false, all, err);
 	}
 	if (depth >= MAX_DERIVE_DEPTH)
 		return ab_fail_at(err, AB_EINPUT, dn->file, dn->line, dn->col, "derive",
 		                  "ships derived from ships more than %d deep (a loop?)", MAX_DERIVE_DEPTH);
 	struct ship_source src;
 	schema_defaults(&source_schema, &src);
-	ab_status s = schema_bind(&source_schema, &src, dn, "derive", false, err);
+	ab_status s = schema_bind_all(&source_schema, &src, dn, "derive", false, all, err);
 	if (s)
 		return s;
 	ytree *base = ytree_create();
@@ -911,10 +923,15 @@ ab_status shipfile_bind_tree(const ynode *root, int depth, struct ship_def *sd, 
 	}
 	schema_froude_scale(&shipfile_schema, sd, src.froude_scale);
 	scale_offsets(&sd->hull.off, src.froude_scale);
-	s = schema_bind(&shipfile_schema, sd, root, "", true, err);
+	s = schema_bind_all(&shipfile_schema, sd, root, "", true, all, err);
 	if (s == AB_OK)
 		sd->source.froude_scale = src.froude_scale;
 	return s;
+}
+
+ab_status shipfile_bind_tree(const ynode *root, int depth, struct ship_def *sd, ab_error *err)
+{
+	return bind_tree(root, depth, sd, NULL, err);
 }
 
 /* ---- defaults and warnings ------------------------------------------------------------- */
@@ -1081,6 +1098,12 @@ ab_status shipfile_finish(struct ship_def *sd, const ynode *root, const char *pr
 ab_status shipfile_load(const char *path, const struct shipfile_set *sets, size_t nsets, bool hull_only_ok,
                         struct ship_def *out, ab_error *err)
 {
+	return shipfile_load_all(path, sets, nsets, hull_only_ok, out, NULL, err);
+}
+
+ab_status shipfile_load_all(const char *path, const struct shipfile_set *sets, size_t nsets, bool hull_only_ok,
+                            struct ship_def *out, struct schema_errors *all, ab_error *err)
+{
 	ytree *t = ytree_create();
 	struct ship_def *sd = ab_calloc(1, sizeof *sd);
 	ab_status s = (t && sd) ? AB_OK : ab_fail(err, AB_ENOMEM, "out of memory");
@@ -1096,12 +1119,14 @@ ab_status shipfile_load(const char *path, const struct shipfile_set *sets, size_
 			               "with particulars, rudder and propeller");
 		} else {
 			schema_defaults(&shipfile_schema, sd);
-			s = schema_bind(&shipfile_hull_only_schema, sd, ytree_root(t), "", false, err);
+			s = schema_bind_all(&shipfile_hull_only_schema, sd, ytree_root(t), "", false, all, err);
 			sd->source.hull_only = 1;
 		}
 	} else if (s == AB_OK) {
-		s = shipfile_bind_tree(ytree_root(t), 0, sd, err);
+		s = bind_tree(ytree_root(t), 0, sd, all, err);
 	}
+	/* the checks across fields run only on a file whose every field passed: one that
+	 * failed would be reported again, through a check that reads its default */
 	if (s == AB_OK)
 		s = shipfile_finish(sd, ytree_root(t), "", err);
 	if (s == AB_OK)

@@ -30,6 +30,13 @@ struct shipfile_set {
 AB_NODISCARD ab_status shipfile_load(const char *path, const struct shipfile_set *sets, size_t nsets,
                                      bool hull_only_ok, struct ship_def *out, ab_error *err);
 
+/* As shipfile_load, reporting every independent error of the file at once: each is
+ * added to all (which may be NULL; see schema_bind_all), *err holding the first. The
+ * checks across fields (and the completion) run only when every field passed. */
+AB_NODISCARD ab_status shipfile_load_all(const char *path, const struct shipfile_set *sets, size_t nsets,
+                                         bool hull_only_ok, struct ship_def *out, struct schema_errors *all,
+                                         ab_error *err);
+
 /* Binds a ship from a tree already loaded (used for scenario entries, whose node merges
  * a ship file with its overrides). A relative `derive.from` is resolved against the file
  * of its node. depth counts derivations (at most 4). Does not complete the ship: call

@@ -13,6 +13,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "scenarios/schema.h"
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* A private folder, made on first use and removed at exit, laid out as the sources'
@@ -22,5 +24,10 @@ const char *fuzz_write_input(const char *name, const uint8_t *data, size_t size)
 
 /* Aborts with a message when an invariant does not hold. */
 void fuzz_check(int ok, const char *what);
+
+/* The invariants of a failed load that gathered its errors in all: a message and a
+ * status; at most SCHEMA_MAX_ERRORS entries, each an input error with a message; the
+ * first the one e holds when the load failed on its input. */
+void fuzz_check_failed_load(const ab_error *e, const struct schema_errors *all);
 
 #endif

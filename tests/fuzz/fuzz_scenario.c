@@ -51,8 +51,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		line = end + 1;
 	}
 	ab_error e;
-	if (scenario_load(path, sets, nsets, sc, &e) != AB_OK) {
-		fuzz_check(e.msg[0] != '\0' && e.status < 0, "a failed load has a message and a status");
+	struct schema_errors all = {0};
+	if (scenario_load_all(path, sets, nsets, sc, &all, &e) != AB_OK) {
+		fuzz_check_failed_load(&e, &all);
 		goto out;
 	}
 	fuzz_check(sc->nships >= 1 && sc->nships <= SCENARIO_MAX_SHIPS, "one or two ships");

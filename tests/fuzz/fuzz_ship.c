@@ -32,8 +32,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	}
 	ab_error e;
 	for (int hull_only = 0; hull_only < 2; hull_only++) {
-		if (shipfile_load(path, NULL, 0, hull_only, sd, &e) != AB_OK) {
-			fuzz_check(e.msg[0] != '\0' && e.status < 0, "a failed load has a message and a status");
+		struct schema_errors all = {0};
+		if (shipfile_load_all(path, NULL, 0, hull_only, sd, &all, &e) != AB_OK) {
+			fuzz_check_failed_load(&e, &all);
 			continue;
 		}
 		fuzz_check(sd->p.lpp > 0 && isfinite(sd->p.lpp) && sd->p.beam > 0 && isfinite(sd->p.beam),

@@ -89,3 +89,14 @@ void fuzz_check(int ok, const char *what)
 	fprintf(stderr, "fuzz: invariant broken: %s\n", what);
 	abort();
 }
+
+void fuzz_check_failed_load(const ab_error *e, const struct schema_errors *all)
+{
+	fuzz_check(e->msg[0] != '\0' && e->status < 0, "a failed load has a message and a status");
+	fuzz_check(all->n >= 0 && all->n <= SCHEMA_MAX_ERRORS, "at most SCHEMA_MAX_ERRORS errors");
+	for (int i = 0; i < all->n; i++)
+		fuzz_check(all->list[i].msg[0] != '\0' && all->list[i].status < 0, "every error has a message");
+	if (e->status == AB_EINPUT && all->n > 0)
+		fuzz_check(!strcmp(e->msg, all->list[0].msg) && e->line == all->list[0].line,
+		           "the error returned is the first of the list");
+}
