@@ -222,9 +222,10 @@ static int parse_grid(const char *arg, const struct scenario *sc, struct sweep_v
 	return grid_ends(arg, v->path, parts, dim, n_text, v);
 }
 
-/* The scenario loaded with the user's --set pairs and `path=value` after them. */
+/* The scenario loaded with the user's --set pairs and `path=value` after them; every
+ * error of the file into all (may be NULL). */
 static ab_status load_with(const struct wopts *o, const char *path, const char *value, struct scenario *sc,
-                           ab_error *err)
+                           struct schema_errors *all, ab_error *err)
 {
 	struct shipfile_set sets[CLI_MAX_SETS + 1];
 	size_t n = 0;
@@ -232,7 +233,7 @@ static ab_status load_with(const struct wopts *o, const char *path, const char *
 		sets[n++] = o->sets.set[i];
 	if (path)
 		sets[n++] = (struct shipfile_set){path, value};
-	return scenario_load(o->file, sets, n, sc, err);
+	return scenario_load_all(o->file, sets, n, sc, all, err);
 }
 
 /* Each variable's ends as the loader would make them (`--set PATH=FROM`, `=TO`) against
@@ -247,7 +248,7 @@ static int check_derived(struct cli *c, const struct wopts *o, const sweep *sw, 
 		for (int k = 0; !rc && k < 2; k++) {
 			const struct sweep_var *v = sweep_var(sw, i);
 			ab_error err;
-			if (load_with(o, v->path, ends[i][k], sc, &err) != AB_OK)
+			if (load_with(o, v->path, ends[i][k], sc, NULL, &err) != AB_OK)
 				rc = cli_usage_error("sweep", "--grid %s: %s", o->grid[i], err.msg);
 			else if (sweep_check_loaded(sw, i, k ? v->to : v->from, sc, &err) != AB_OK)
 				rc = cli_usage_error("sweep", "--grid %s: %s", o->grid[i], err.msg);
@@ -696,8 +697,9 @@ static int prepare(struct cli *c, const struct wopts *o, struct scenario *sc, co
 {
 	ab_error err;
 	int rc = 0, lead = ranks_rank() == 0;
-	if (load_with(o, NULL, NULL, sc, &err) != AB_OK)
-		rc = cli_report(c, &err);
+	struct schema_errors all = {0};
+	if (load_with(o, NULL, NULL, sc, &all, &err) != AB_OK)
+		rc = cli_report_all(c, &err, &all);
 	for (int i = 0; !rc && i < sc->nwarnings; i++)
 		cli_warn(c, &sc->warnings[i]);
 	if (!rc)
