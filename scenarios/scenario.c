@@ -1156,6 +1156,8 @@ ab_status scenario_load_all(const char *path, const struct shipfile_set *sets, s
 		s = schema_check(&scenario_schema, sc, ytree_root(t), "", err);
 	if (s == AB_OK)
 		*out = *sc;
+	else if (all && all->n == 0)
+		(void)schema_errors_add(all, err); /* a failure before or after binding: the list holds it too */
 	ab_free(sc);
 	ytree_destroy(t);
 	return s;

@@ -229,7 +229,8 @@ AB_NODISCARD ab_status scenario_load(const char *path, const struct shipfile_set
                                      struct scenario *out, ab_error *err);
 
 /* As scenario_load, reporting every independent error of the scenario file at once
- * (each added to all, which may be NULL; *err holds the first; see schema_bind_all). A
+ * (each added to all, which may be NULL; *err holds the first, and all holds at least it
+ * on failure; see schema_bind_all and shipfile_load_all). A
  * ship file an entry names stops at its first error, as does every check across fields,
  * which runs only when every field passed. */
 AB_NODISCARD ab_status scenario_load_all(const char *path, const struct shipfile_set *sets, size_t nsets,

@@ -1131,6 +1131,8 @@ ab_status shipfile_load_all(const char *path, const struct shipfile_set *sets, s
 		s = shipfile_finish(sd, ytree_root(t), "", err);
 	if (s == AB_OK)
 		*out = *sd;
+	else if (all && all->n == 0)
+		(void)schema_errors_add(all, err); /* a failure before or after binding: the list holds it too */
 	ab_free(sd);
 	ytree_destroy(t);
 	return s;

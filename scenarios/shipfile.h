@@ -32,7 +32,9 @@ AB_NODISCARD ab_status shipfile_load(const char *path, const struct shipfile_set
 
 /* As shipfile_load, reporting every independent error of the file at once: each is
  * added to all (which may be NULL; see schema_bind_all), *err holding the first. The
- * checks across fields (and the completion) run only when every field passed. */
+ * checks across fields (and the completion) run only when every field passed. On
+ * failure all holds at least one error: *err, when nothing else stopped the load
+ * (a file that is not YAML, a check across fields). */
 AB_NODISCARD ab_status shipfile_load_all(const char *path, const struct shipfile_set *sets, size_t nsets,
                                          bool hull_only_ok, struct ship_def *out, struct schema_errors *all,
                                          ab_error *err);

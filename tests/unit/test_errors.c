@@ -189,8 +189,9 @@ static void test_stops(void **state)
 	struct schema_errors all;
 	ab_error e;
 	assert_int_equal(load_ship("name: x\nparticulars: [\n", &path, &all, &e), AB_EINPUT);
-	assert_int_equal(all.n, 0);
+	assert_int_equal(all.n, 1); /* that one error, and no other */
 	assert_non_null(strstr(e.msg, "YAML"));
+	assert_string_equal(all.list[0].msg, e.msg);
 
 	char *m = mariner_text();
 	char *text = splice(m, "rudder:\n", "propeller:", "rudder: 5\n");
@@ -232,6 +233,8 @@ static void test_missing_hull(void **state)
 		struct schema_errors all;
 		ab_error e;
 		assert_int_equal(load_ship(t2, &path, &all, &e), AB_EINPUT);
+		assert_int_equal(all.n, 1); /* a check across fields: in the list too, alone */
+		assert_string_equal(all.list[0].msg, e.msg);
 		int line, col;
 		pos_of(t2, at[i], &line, &col);
 		char buf[2048];
