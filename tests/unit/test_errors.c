@@ -3,7 +3,8 @@
  * shipfile_load_all, scenario_load_all) report each independent mistake of a ship file
  * and of a scenario at its own line and column, in file order, up to SCHEMA_MAX_ERRORS;
  * they stop where going on would be meaningless; the first error stays the one the
- * ab_error holds; the missing-hull messages name every way to give a hull; and
+ * ab_error holds; mistakes in --set overrides are gathered with the file's; the
+ * missing-hull messages name every way to give a hull; and
  * `abeam check` prints them all with their count.
  */
 #include <setjmp.h>
@@ -287,6 +288,27 @@ static void test_scenario_four_mistakes(void **state)
 	free(sc);
 }
 
+/* Mistakes in the --set overrides are gathered with the file's, named by their --set. */
+static void test_set_overrides(void **state)
+{
+	(void)state;
+	const struct shipfile_set sets[] = {{"rudder.area", "25"}, {"rudder.aera", "1 m^2"}};
+	struct ship_def *sd = calloc(1, sizeof *sd);
+	struct schema_errors all = {0};
+	ab_error e;
+	ab_error_clear(&e);
+	assert_int_equal(shipfile_load_all(tu_src("scenarios/ships/mariner.yaml"), sets, 2, false, sd, &all, &e),
+	                 AB_EINPUT);
+	free(sd);
+	assert_int_equal(all.n, 2);
+	assert_string_equal(all.list[0].field, "rudder.area");
+	assert_string_equal(all.list[0].file, "--set rudder.area");
+	assert_non_null(strstr(all.list[0].msg, "25 has no unit"));
+	assert_string_equal(all.list[1].field, "rudder.aera");
+	assert_non_null(strstr(all.list[1].msg, "unknown key \"aera\" (did you mean \"area\"?)"));
+	assert_string_equal(e.msg, all.list[0].msg);
+}
+
 /* `abeam check` prints every error, one a line, then their count; exit code 2. */
 static void test_check_prints_all(void **state)
 {
@@ -323,7 +345,8 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_ship_file_four_mistakes), cmocka_unit_test(test_capped_at_twenty),
 		cmocka_unit_test(test_stops),                   cmocka_unit_test(test_missing_hull),
-		cmocka_unit_test(test_scenario_four_mistakes),  cmocka_unit_test(test_check_prints_all),
+		cmocka_unit_test(test_scenario_four_mistakes),  cmocka_unit_test(test_set_overrides),
+		cmocka_unit_test(test_check_prints_all),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
