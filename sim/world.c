@@ -70,7 +70,14 @@ struct world {
 	int nsteps_gap;                         /* steps since the last sample */
 	int started;                            /* the starting sample has been recorded */
 	int done;                               /* stopped (contact as asked, or a failure): no further advance */
+	int restored;                           /* restored from a snapshot */
 	char cv_msg[256];                       /* last message of CVODES */
+	struct world_sens sens;                 /* forward sensitivities (sens.n = 0: none) */
+	N_Vector *ys;                           /* [SI per parameter unit] dy/dp_j at the time reached */
+	N_Vector *ysret;                        /* the same at t_ret */
+	N_Vector *ysk;                          /* the same at a sample interpolated within the last step */
+	const struct world_recorder *user;      /* the recorder of the advance in progress (sensitivities) */
+	int nsv;                                /* [-] vectors in each of ys, ysret, ysk */
 };
 
 static void make_view(const world *w, double t, const double *y, struct ctl_view *v)
@@ -200,6 +207,45 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector dyv, void *ud)
 		if (!isfinite(dy[k]))
 			return 1;
 	return 0;
+}
+
+/* Parameter j of the sensitivities, in the world's own configuration. */
+static double *sens_param(world *w, int j)
+{
+	return (double *)(void *)((unsigned char *)&w->cfg + w->sens.off[j]);
+}
+
+/* CVODES's sensitivity right-hand side (fS1) for parameter j: the directional derivative
+ * of f along (s_j, e_j) by a central difference, (f(t, y + d s_j, p + d e_j) -
+ * f(t, y - d s_j, p - d e_j)) / (2 d), d = min(1 / max(|s_j|_wrms, 1 / (pbar sqrt r)),
+ * pbar sqrt r), r the relative tolerance, pbar = max(|p_j|, 1): the scaling of CVODES's own
+ * difference quotients for sensitivities (Hindmarsh & Serban, CVODES user guide,
+ * forward sensitivity analysis; docs/theory/integration.md §7 eq. 12). The parameter is
+ * restored. */
+static int sens_rhs(int ns, sunrealtype t, N_Vector yv, N_Vector ydot, int j, N_Vector sv, N_Vector sdot, void *ud,
+                    N_Vector tmp1, N_Vector tmp2)
+{
+	world *w = ud;
+	(void)ns;
+	(void)ydot;
+	double *p = sens_param(w, j), p0 = *p;
+	double rtol = w->cfg.rtol > 0 ? w->cfg.rtol : WORLD_RTOL, rdel = sqrt(rtol);
+	double pbar = fmax(fabs(p0), 1.0);
+	if (CVodeGetErrWeights(w->cv, tmp2) < 0)
+		N_VConst(1.0, tmp2);
+	double norm = N_VWrmsNorm(sv, tmp2);
+	double d = fmin(1.0 / fmax(norm, 1.0 / (pbar * rdel)), pbar * rdel);
+	N_VLinearSum(1.0, yv, d, sv, tmp1);
+	*p = p0 + d;
+	int r = rhs(t, tmp1, sdot, w);
+	N_VLinearSum(1.0, yv, -d, sv, tmp1);
+	*p = p0 - d;
+	if (r == 0)
+		r = rhs(t, tmp1, tmp2, w);
+	*p = p0;
+	if (r == 0)
+		N_VLinearSum(0.5 / d, sdot, -0.5 / d, tmp2, sdot);
+	return r;
 }
 
 /* The margins of ship i's orders to its limits, negative while saturated: the rudder
@@ -348,6 +394,16 @@ static ab_status start_cvodes(world *w, ab_error *err)
 		return f == CV_MEM_FAIL ? ab_fail(err, AB_ENOMEM, "out of memory setting up the event roots")
 		                        : cv_fail(w, err, "root setup", f);
 	return AB_OK;
+}
+
+/* Restarts CVODES at the time reached (after an event, or from a snapshot), the
+ * sensitivities with it as they are (kept continuous). */
+static ab_status restart(world *w, const char *what, ab_error *err)
+{
+	int f = CVodeReInit(w->cv, w->t, w->y);
+	if (f >= 0 && w->sens.n > 0)
+		f = CVodeSensReInit(w->cv, CV_STAGGERED, w->ys);
+	return f < 0 ? cv_fail(w, err, what, f) : AB_OK;
 }
 
 static ab_status init_ship(world *w, int i, ab_error *err)
@@ -722,8 +778,9 @@ static int handle_roots(world *w, const struct world_recorder *rec)
 	return changed;
 }
 
-/* The sample at (t, y) to the recorder; lean when the recorder needs no hull forces. */
-static void record_at(world *w, const struct world_recorder *rec, double t, const double *y)
+/* The sample at (t, y) to rec (unless it has no callback); lean when it needs no hull
+ * forces. */
+static void sample_to(world *w, const struct world_recorder *rec, double t, const double *y)
 {
 	if (!rec || !rec->sample)
 		return;
@@ -736,9 +793,36 @@ static void record_at(world *w, const struct world_recorder *rec, double t, cons
 	rec->sample(rec->ctx, &s);
 }
 
+/* The sample at (t, y) to the recorder, and with sensitivities ys (dy/dp_j at t) the
+ * perturbed samples at (y +- h_j s_j, p +- h_j e_j) to theirs; those leave the nominal
+ * run as it was (parameters, the clearance's warm start). */
+static void record_at(world *w, const struct world_recorder *rec, double t, const double *y, N_Vector *ys)
+{
+	if (w->sens.n > 0 && rec)
+		rec = w->user;
+	sample_to(w, rec, t, y);
+	if (!ys || w->sens.n == 0)
+		return;
+	struct contact_warm warm = w->warm;
+	double yp[WORLD_MAX_X];
+	for (int j = 0; j < w->sens.n; j++) {
+		const double *sj = N_VGetArrayPointer(ys[j]);
+		double *p = sens_param(w, j), p0 = *p, h = w->sens.h[j];
+		for (int side = 0; side < 2; side++) {
+			double a = side ? -h : h;
+			for (int k = 0; k < w->nx; k++)
+				yp[k] = y[k] + a * sj[k];
+			*p = p0 + a;
+			sample_to(w, side ? &w->sens.minus[j] : &w->sens.plus[j], t, yp);
+		}
+		*p = p0;
+	}
+	w->warm = warm;
+}
+
 static void record(world *w, const struct world_recorder *rec)
 {
-	record_at(w, rec, w->t, N_VGetArrayPointer(w->y));
+	record_at(w, rec, w->t, N_VGetArrayPointer(w->y), w->ys);
 }
 
 /* The samples on the grid after the time reached and before t (at t too when `at`), each
@@ -751,14 +835,16 @@ static ab_status record_until(world *w, const struct world_recorder *rec, double
 		if (!(tk < t || (at && tk == t)))
 			return AB_OK;
 		if (tk == w->t) {
-			record_at(w, rec, tk, N_VGetArrayPointer(w->y));
+			record_at(w, rec, tk, N_VGetArrayPointer(w->y), w->ys);
 		} else if (tk == w->t_ret) {
-			record_at(w, rec, tk, N_VGetArrayPointer(w->yret));
-		} else if (rec && rec->sample) {
+			record_at(w, rec, tk, N_VGetArrayPointer(w->yret), w->ysret);
+		} else if (w->sens.n > 0 || (rec && rec->sample)) {
 			int f = CVodeGetDky(w->cv, tk, 0, w->yk);
+			for (int j = 0; f >= 0 && j < w->sens.n; j++)
+				f = CVodeGetSensDky1(w->cv, tk, 0, j, w->ysk[j]);
 			if (f < 0)
 				return cv_fail(w, err, "interpolation of a sample", f);
-			record_at(w, rec, tk, N_VGetArrayPointer(w->yk));
+			record_at(w, rec, tk, N_VGetArrayPointer(w->yk), w->ysk);
 		}
 		w->k_next++;
 		w->nsteps_gap = 0;
@@ -772,9 +858,9 @@ static ab_status first_piece(world *w, const struct world_recorder *rec, ab_erro
 	w->started = 1;
 	record(w, rec);
 	if (begin_due(w, rec)) {
-		int f = CVodeReInit(w->cv, w->t, w->y);
-		if (f < 0)
-			return cv_fail(w, err, "restart after a failure", f);
+		ab_status s = restart(w, "restart after a failure", err);
+		if (s)
+			return s;
 	}
 	sync_saturations(w, rec);
 	return AB_OK;
@@ -790,13 +876,15 @@ static ab_status reach_return(world *w, const struct world_recorder *rec, ab_err
 		return s;
 	w->t = w->t_ret;
 	N_VScale(1.0, w->yret, w->y);
+	for (int j = 0; j < w->sens.n; j++)
+		N_VScale(1.0, w->ysret[j], w->ys[j]);
 	int ret = w->ret;
 	w->t_ret = AB_NAN;
 	if (ret == CV_ROOT_RETURN) {
 		if (handle_roots(w, rec) | begin_due(w, rec)) { /* a failure may make a reaction due at once */
-			int f = CVodeReInit(w->cv, w->t, w->y);
-			if (f < 0)
-				return cv_fail(w, err, "restart after an event", f);
+			ab_status s2 = restart(w, "restart after an event", err);
+			if (s2)
+				return s2;
 			sync_saturations(w, rec);
 		}
 		if (w->contact && w->cfg.stop_at_contact) {
@@ -830,9 +918,29 @@ static ab_status step_one(world *w, ab_error *err)
 		               "sample at t = %.6g s)",
 		               tret, WORLD_MAX_STEPS, (double)w->k_next * w->cfg.dt_out);
 	}
+	if (w->sens.n > 0) {
+		double ts = tret;
+		int g = CVodeGetSens(w->cv, &ts, w->ysret);
+		if (g < 0)
+			return cv_fail(w, err, "sensitivities of a step", g);
+	}
 	w->t_ret = tret;
 	w->ret = f;
 	return AB_OK;
+}
+
+/* An event to the recorder of the advance and to the perturbed samples' recorders. */
+static void fan_event(void *ctx, const struct world_event *e)
+{
+	const world *w = ctx;
+	if (w->user && w->user->event)
+		w->user->event(w->user->ctx, e);
+	for (int j = 0; j < w->sens.n; j++) {
+		if (w->sens.plus[j].event)
+			w->sens.plus[j].event(w->sens.plus[j].ctx, e);
+		if (w->sens.minus[j].event)
+			w->sens.minus[j].event(w->sens.minus[j].ctx, e);
+	}
 }
 
 /* The world goes on step by step; a step that ends past t_stop is held there: the state
@@ -843,6 +951,12 @@ ab_status world_advance(world *w, double t_stop, const struct world_recorder *re
 {
 	if (w->done)
 		return ab_fail(err, AB_EUSAGE, "the run has ended at t = %.6g s; create another world", w->t);
+	/* with sensitivities the events go to the perturbed samples' recorders too */
+	struct world_recorder fan = {w, NULL, fan_event, rec ? rec->lean : 1};
+	if (w->sens.n > 0) {
+		w->user = rec;
+		rec = &fan;
+	}
 	ab_status s = w->started ? AB_OK : first_piece(w, rec, err);
 	double t_end = fmin(t_stop, w->cfg.t_end);
 	while (s == AB_OK && w->t < t_end) {
@@ -856,6 +970,8 @@ ab_status world_advance(world *w, double t_stop, const struct world_recorder *re
 		}
 		s = record_until(w, rec, t_end, 1, err);
 		int f = s ? 0 : CVodeGetDky(w->cv, t_end, 0, w->y);
+		for (int j = 0; f >= 0 && s == AB_OK && j < w->sens.n; j++)
+			f = CVodeGetSensDky1(w->cv, t_end, 0, j, w->ys[j]);
 		if (f < 0)
 			s = cv_fail(w, err, "interpolation at the stop", f);
 		if (s == AB_OK)
@@ -903,6 +1019,8 @@ ab_status world_restore(world *w, const struct world_snapshot *snap, ab_error *e
 {
 	if (w->started)
 		return ab_fail(err, AB_EUSAGE, "a world is restored before it advances");
+	if (w->sens.n > 0)
+		return ab_fail(err, AB_EUSAGE, "a world with sensitivities cannot be restored (a snapshot holds none)");
 	int core = core_states(w);
 	if (snap->nships != w->n || snap->nx < core || memcmp(snap->coff, w->coff, sizeof w->coff) != 0)
 		return ab_fail(err, AB_EUSAGE, "the snapshot has %d ships and %d states, the world %d and %d", snap->nships,
@@ -939,8 +1057,60 @@ ab_status world_restore(world *w, const struct world_snapshot *snap, ab_error *e
 	/* the next sample on the grid of the run the snapshot came from */
 	w->k_next = (long)floor(snap->t / w->cfg.dt_out) + 1;
 	w->t_ret = AB_NAN;
-	int f = CVodeReInit(w->cv, w->t, w->y);
-	return f < 0 ? cv_fail(w, err, "restart from a snapshot", f) : AB_OK;
+	w->restored = 1;
+	return restart(w, "restart from a snapshot", err);
+}
+
+ab_status world_set_sensitivities(world *w, const struct world_sens *sens, ab_error *err)
+{
+	if (w->started || w->restored || w->sens.n > 0)
+		return ab_fail(err, AB_EUSAGE, "sensitivities are set up once, before a world advances or is restored");
+	if (sens->n < 1 || sens->n > WORLD_MAX_SENS)
+		return ab_fail(err, AB_EUSAGE, "%d sensitivity parameters: 1 to %d", sens->n, WORLD_MAX_SENS);
+	for (int j = 0; j < sens->n; j++)
+		if (sens->off[j] % _Alignof(double) != 0 || sens->off[j] + sizeof(double) > sizeof(struct world_config) ||
+		    !(sens->h[j] > 0.0))
+			return ab_fail(err, AB_EUSAGE,
+			               "sensitivity parameter %d: offset %zu is not a double of the configuration, or its "
+			               "perturbation %g is not positive",
+			               j, sens->off[j], sens->h[j]);
+	w->nsv = sens->n;
+	w->ys = ab_alloc_fails() ? NULL : N_VCloneVectorArray(sens->n, w->y);
+	w->ysret = ab_alloc_fails() ? NULL : N_VCloneVectorArray(sens->n, w->y);
+	w->ysk = ab_alloc_fails() ? NULL : N_VCloneVectorArray(sens->n, w->y);
+	if (!w->ys || !w->ysret || !w->ysk)
+		return ab_fail(err, AB_ENOMEM, "out of memory for the sensitivities");
+	w->sens = *sens;
+	double pbar[WORLD_MAX_SENS];
+	for (int j = 0; j < sens->n; j++) {
+		N_VConst(0.0, w->ys[j]); /* the parameters do not move the start */
+		N_VConst(0.0, w->ysret[j]);
+		N_VConst(0.0, w->ysk[j]);
+		pbar[j] = fmax(fabs(*sens_param(w, j)), 1.0);
+	}
+	int f = CVodeSensInit1(w->cv, sens->n, CV_STAGGERED, sens_rhs, w->ys);
+	if (f >= 0)
+		f = CVodeSensEEtolerances(w->cv);
+	if (f >= 0)
+		f = CVodeSetSensParams(w->cv, NULL, pbar, NULL);
+	if (f >= 0)
+		f = CVodeSetSensErrCon(w->cv, SUNTRUE); /* the sensitivities' error controls the steps too */
+	if (f < 0) {
+		w->sens.n = 0;
+		return f == CV_MEM_FAIL ? ab_fail(err, AB_ENOMEM, "out of memory setting up the sensitivities")
+		                        : cv_fail(w, err, "sensitivity setup", f);
+	}
+	return AB_OK;
+}
+
+void world_sensitivity(const world *w, int j, double *s)
+{
+	memcpy(s, N_VGetArrayPointer(w->ys[j]), (size_t)w->nx * sizeof s[0]);
+}
+
+int world_nstates(const world *w)
+{
+	return w->nx;
 }
 
 double world_time(const world *w)
@@ -983,6 +1153,10 @@ void world_destroy(world *w)
 		N_VDestroy(w->yret);
 	if (w->yk)
 		N_VDestroy(w->yk);
+	N_Vector *arr[3] = {w->ys, w->ysret, w->ysk};
+	for (int k = 0; k < 3; k++)
+		if (arr[k])
+			N_VDestroyVectorArray(arr[k], w->nsv);
 	if (w->sun)
 		SUNContext_Free(&w->sun);
 	nt_table_destroy(w->own_table);

@@ -4,7 +4,8 @@
  * events (the laws' switches, failures, hull contact).
  *
  * Layer 5 (world). Lifecycle: world_create (copies the configuration) -> world_restore
- * (optional: branch from a snapshot of another world) -> world_advance (in pieces, or
+ * (optional: branch from a snapshot of another world) or world_set_sensitivities
+ * (optional: forward sensitivities to parameters) -> world_advance (in pieces, or
  * world_run to the end; feeds a recorder) -> world_save / world_time / world_state ->
  * world_destroy. A run returns AB_OK, AB_CONTACT (stopped at contact as asked) or AB_ENUM
  * (the integrator failed: the message names the CVODES flag and the time, and the state
@@ -109,6 +110,26 @@ struct world_snapshot {
 	char laws[WORLD_MAX_SHIPS][CTL_NAME]; /* the laws it was taken with (a restore checks them) */
 };
 
+/* Forward sensitivities of a run to up to WORLD_MAX_SENS parameters of its configuration
+ * (docs/theory/integration.md §7): each a double inside struct world_config that the
+ * right-hand side reads (a control law's gain), named by its byte offset in it (e.g.
+ * offsetof(struct world_config, ship) + i sizeof(struct world_ship_cfg) +
+ * offsetof(struct world_ship_cfg, ctl.def.kp)). The sensitivities start at zero and are
+ * kept continuous across events: the jumps an event whose time depends on a parameter
+ * would add are left out, so they are the derivatives only where the run's path is
+ * smooth (no switch or failure whose time moves with the parameters). plus[j] and
+ * minus[j] (each may have no callbacks) take the samples at (y +- h[j] s_j, p +- h[j] e_j),
+ * s_j = dy/dp_j at the sample's time (points of the linearised trajectory), and every
+ * event as it is: a recorder fed with each gives a derivative of what it accumulates by
+ * central difference, (M+ - M-)/(2 h[j]), free of integration noise. */
+#define WORLD_MAX_SENS 4
+struct world_sens {
+	int n;                                   /* [-] parameters, 1..WORLD_MAX_SENS */
+	size_t off[WORLD_MAX_SENS];              /* [byte] offset of each in struct world_config */
+	double h[WORLD_MAX_SENS];                /* [unit of the parameter] perturbation of the samples (> 0) */
+	struct world_recorder plus[WORLD_MAX_SENS], minus[WORLD_MAX_SENS]; /* borrowed callbacks */
+};
+
 typedef struct world world;
 
 /* Builds a world (ship models, initial trim, interaction table, CVODES). NULL with err
@@ -145,6 +166,17 @@ AB_NODISCARD ab_status world_advance(world *w, double t_stop, const struct world
 
 /* world_advance to cfg->t_end. */
 AB_NODISCARD ab_status world_run(world *w, const struct world_recorder *rec, ab_error *err);
+
+/* Sets up the forward sensitivities (sens copied) of a world that has not advanced and
+ * was not restored: AB_EUSAGE otherwise, or for an offset that is not a double inside
+ * struct world_config; a world restored later refuses them (a snapshot holds none). */
+AB_NODISCARD ab_status world_set_sensitivities(world *w, const struct world_sens *sens, ab_error *err);
+
+/* dy/dp_j at the time reached into s (world_nstates values, ordered as a snapshot's y). */
+void world_sensitivity(const world *w, int j, double *s);
+
+/* Entries of the state vector (ships, laws, delayed helms). */
+int world_nstates(const world *w);
 
 /* The world's whole state now, into snap. */
 void world_save(const world *w, struct world_snapshot *snap);
