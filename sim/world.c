@@ -220,7 +220,7 @@ static double *sens_param(world *w, int j)
  * f(t, y - d s_j, p - d e_j)) / (2 d), d = min(1 / max(|s_j|_wrms, 1 / (pbar sqrt r)),
  * pbar sqrt r), r the relative tolerance, pbar = max(|p_j|, 1): the scaling of CVODES's own
  * difference quotients for sensitivities (Hindmarsh & Serban, CVODES user guide,
- * forward sensitivity analysis; docs/theory/integration.md §7 eq. 12). The parameter is
+ * forward sensitivity analysis; docs/theory/integration.md §6 eq. 2). The parameter is
  * restored. */
 static int sens_rhs(int ns, sunrealtype t, N_Vector yv, N_Vector ydot, int j, N_Vector sv, N_Vector sdot, void *ud,
                     N_Vector tmp1, N_Vector tmp2)

@@ -111,7 +111,7 @@ struct world_snapshot {
 };
 
 /* Forward sensitivities of a run to up to WORLD_MAX_SENS parameters of its configuration
- * (docs/theory/integration.md §7): each a double inside struct world_config that the
+ * (docs/theory/integration.md §6): each a double inside struct world_config that the
  * right-hand side reads (a control law's gain), named by its byte offset in it (e.g.
  * offsetof(struct world_config, ship) + i sizeof(struct world_ship_cfg) +
  * offsetof(struct world_ship_cfg, ctl.def.kp)). The sensitivities start at zero and are
