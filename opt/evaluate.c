@@ -60,13 +60,84 @@ static void branch_event(void *ctx, const struct world_event *e)
 	metrics_event(((const struct branch_rec *)ctx)->acc, e);
 }
 
+/* The sensitivities a run asks for: the design's variables that are gains of a ship of
+ * its scenario (offsets into its world's configuration), and where the metrics of the
+ * perturbed samples go (mp[j], mm[j]: every variable's, the nominal metrics for one that
+ * is not in this run). NULL in a run without. */
+struct sens_run {
+	size_t n;                              /* [-] design variables */
+	int in[STUDY_MAX_VARS];                /* [-] 1: a gain of a ship of this run */
+	size_t off[STUDY_MAX_VARS];            /* [byte] its offset in struct world_config */
+	double h[STUDY_MAX_VARS];              /* [SI] perturbation */
+	struct metrics mp[STUDY_MAX_VARS], mm[STUDY_MAX_VARS];
+};
+
+/* The gain a path names (`ships.<id>.controller.kp` or `.kd`): the ship's index in sc
+ * and the gain's offset in its ship's configuration; -1 when it is none or not in sc. */
+static int gain_of(const struct scenario *sc, const char *path, size_t *off)
+{
+	static const char *const key[2] = {".controller.kp", ".controller.kd"};
+	static const size_t at[2] = {offsetof(struct world_ship_cfg, ctl.def.kp), offsetof(struct world_ship_cfg, ctl.def.kd)};
+	if (strncmp(path, "ships.", 6) != 0)
+		return -1;
+	for (int k = 0; k < 2; k++) {
+		size_t lp = strlen(path), lk = strlen(key[k]);
+		if (lp <= 6 + lk || strcmp(path + lp - lk, key[k]) != 0)
+			continue;
+		for (size_t i = 0; i < sc->nships; i++)
+			if (strlen(sc->ships[i].id) == lp - 6 - lk && !strncmp(sc->ships[i].id, path + 6, lp - 6 - lk)) {
+				*off = offsetof(struct world_config, ship) + i * sizeof(struct world_ship_cfg) + at[k];
+				return (int)i;
+			}
+	}
+	return -1;
+}
+
+/* The world's sensitivities of a run to the variables of sr in it, their metrics to
+ * acc (plus, then minus). */
+static ab_status sens_setup(world *w, const struct metrics_config *mc, struct sens_run *sr,
+                            struct metrics_acc (*acc)[WORLD_MAX_SENS], ab_error *err)
+{
+	struct world_sens ws;
+	memset(&ws, 0, sizeof ws);
+	for (size_t j = 0; j < sr->n; j++) {
+		if (!sr->in[j])
+			continue;
+		int q = ws.n++;
+		ws.off[q] = sr->off[j];
+		ws.h[q] = sr->h[j];
+		for (int side = 0; side < 2; side++)
+			metrics_begin(&acc[side][q], mc);
+		ws.plus[q] = metrics_recorder(&acc[0][q]);
+		ws.minus[q] = metrics_recorder(&acc[1][q]);
+	}
+	return ws.n ? world_set_sensitivities(w, &ws, err) : AB_OK;
+}
+
+/* The perturbed metrics of a run with sensitivities into sr (the nominal m for the
+ * variables not in it). */
+static void sens_end(struct sens_run *sr, struct metrics_acc (*acc)[WORLD_MAX_SENS], const struct metrics *m)
+{
+	int q = 0;
+	for (size_t j = 0; j < sr->n; j++) {
+		if (!sr->in[j] || !acc) {
+			sr->mp[j] = sr->mm[j] = *m;
+			continue;
+		}
+		metrics_end(&acc[0][q], &sr->mp[j]);
+		metrics_end(&acc[1][q], &sr->mm[j]);
+		q++;
+	}
+}
+
 /* A run of sc with streamed metrics (margin: the limit a failure's time is counted to),
  * from a snapshot when from is not NULL (its metrics so far in from_acc, continued),
  * keeping snapshots every SNAP_DT when snaps is not NULL. The run's status; m is filled
  * in every case. */
 static ab_status run_metrics(const struct scenario *sc, const run_tables *table, double margin,
                              const struct world_snapshot *from, const struct metrics_acc *from_acc,
-                             struct snapshots *snaps, struct metrics *m, long *rhs, ab_error *err)
+                             struct snapshots *snaps, struct sens_run *sr, struct metrics *m, long *rhs,
+                             ab_error *err)
 {
 	struct metrics_config mc;
 	run_metrics_config(sc, &mc);
@@ -77,6 +148,12 @@ static ab_status run_metrics(const struct scenario *sc, const run_tables *table,
 	ab_status s = w ? AB_OK : (err && err->status ? err->status : AB_EINPUT);
 	if (s == AB_OK && from)
 		s = world_restore(w, from, err);
+	struct metrics_acc(*sacc)[WORLD_MAX_SENS] = sr ? ab_malloc(2 * sizeof *sacc) : NULL;
+	int sens_on = 0;
+	if (s == AB_OK && sr) {
+		s = sacc ? sens_setup(w, &mc, sr, sacc, err) : ab_fail(err, AB_ENOMEM, "out of memory");
+		sens_on = 1;
+	}
 	struct world_recorder rec = metrics_recorder(&acc);
 	struct branch_rec br = {&acc, from ? from->t : 0.0};
 	if (from && from_acc) {
@@ -101,6 +178,9 @@ static ab_status run_metrics(const struct scenario *sc, const run_tables *table,
 		*rhs += world_rhs_evals(w);
 	world_destroy(w);
 	metrics_end(&acc, m);
+	if (sr)
+		sens_end(sr, sens_on ? sacc : NULL, m);
+	ab_free(sacc);
 	return s;
 }
 
@@ -190,7 +270,7 @@ static void branch_at(const struct scenario *sc, const struct evaluate_config *e
 		k = snaps->n - 1;
 	in->rhs = 0;
 	ab_error_clear(&in->err);
-	in->status = run_metrics(scratch, ec->table, ec->margin, &snaps->s[k], &snaps->acc[k], NULL, &in->m, &in->rhs,
+	in->status = run_metrics(scratch, ec->table, ec->margin, &snaps->s[k], &snaps->acc[k], NULL, NULL, &in->m, &in->rhs,
 	                         &in->err);
 	const struct metrics_failure *f = &in->m.after[ship];
 	in->clearance = isfinite(f->min_clearance) ? f->min_clearance : AB_INF;
@@ -378,8 +458,49 @@ static void step_scenario(const struct scenario *sc, int i, double change, doubl
 	out->safety.given = 0;
 }
 
-ab_status evaluate_design(const struct scenario *base, const struct design *d, const double *x,
-                          const struct evaluate_config *ec, struct evaluation *out, ab_error *err)
+/* The sensitivities of an evaluation in progress: the request, and each run's. */
+struct sens_eval {
+	const struct design *d;
+	const struct evaluate_sens *es;
+	struct sens_run run;
+};
+
+/* The request of sv for a run of sc (NULL without sensitivities). */
+static struct sens_run *sens_for(struct sens_eval *sv, const struct scenario *sc)
+{
+	if (!sv)
+		return NULL;
+	struct sens_run *r = &sv->run;
+	r->n = sv->d->n;
+	for (size_t j = 0; j < r->n; j++) {
+		r->in[j] = gain_of(sc, sv->d->path[j], &r->off[j]) >= 0;
+		r->h[j] = sv->es->h[j];
+	}
+	return r;
+}
+
+/* Case k of out, just run with the request sv, into the perturbed evaluations. */
+static void sens_case(const struct sens_eval *sv, const struct evaluation *out, size_t k)
+{
+	if (!sv)
+		return;
+	for (size_t j = 0; j < sv->run.n; j++)
+		for (int side = 0; side < 2; side++) {
+			struct evaluation *e = side ? &sv->es->minus[j] : &sv->es->plus[j];
+			struct evaluate_case *c = &e->c[k];
+			*c = out->c[k];
+			c->m = side ? sv->run.mm[j] : sv->run.mp[j];
+			if (c->kind != EVAL_STEP)
+				c->clearance = c->m.min_clearance;
+			e->ncases = k + 1;
+			e->runs = out->runs;
+			e->rhs = out->rhs;
+		}
+}
+
+static ab_status evaluate_all(const struct scenario *base, const struct design *d, const double *x,
+                              const struct evaluate_config *ec, struct evaluation *out, struct sens_eval *sv,
+                              ab_error *err)
 {
 	memset(out, 0, sizeof *out);
 	struct scenario *sc = ab_malloc(sizeof *sc), *tmp = ab_malloc(sizeof *tmp);
@@ -401,12 +522,13 @@ ab_status evaluate_design(const struct scenario *base, const struct design *d, c
 	if (s == AB_OK) {
 		snprintf(nom->name, sizeof nom->name, "nominal");
 		nom->kind = EVAL_NOMINAL;
-		nom->status = run_metrics(sc, ec->table, ec->margin, NULL, NULL, ec->nwindows ? &snaps : NULL, &nom->m,
-		                          &out->rhs, err);
+		nom->status = run_metrics(sc, ec->table, ec->margin, NULL, NULL, ec->nwindows ? &snaps : NULL,
+		                          sens_for(sv, sc), &nom->m, &out->rhs, err);
 		out->runs++;
 		out->ncases = 1;
 		nom->clearance = nom->m.min_clearance;
 		nom->time_to_limit = AB_INF;
+		sens_case(sv, out, 0);
 		if (nom->status == AB_ENOMEM || nom->status == AB_EINPUT || nom->status == AB_EUSAGE)
 			s = nom->status;
 	}
@@ -424,10 +546,11 @@ ab_status evaluate_design(const struct scenario *base, const struct design *d, c
 		struct evaluate_case *c = &out->c[out->ncases++];
 		snprintf(c->name, sizeof c->name, "%s %s%s", p->path, sign > 0 ? "+" : "-", p->by);
 		c->kind = EVAL_PERTURBED;
-		c->status = run_metrics(tmp, ec->table, ec->margin, NULL, NULL, NULL, &c->m, &out->rhs, err);
+		c->status = run_metrics(tmp, ec->table, ec->margin, NULL, NULL, NULL, sens_for(sv, tmp), &c->m, &out->rhs, err);
 		c->clearance = c->m.min_clearance;
 		c->time_to_limit = AB_INF;
 		out->runs++;
+		sens_case(sv, out, out->ncases - 1);
 		if (c->status == AB_ENOMEM || c->status == AB_EINPUT)
 			s = c->status;
 	}
@@ -438,10 +561,11 @@ ab_status evaluate_design(const struct scenario *base, const struct design *d, c
 		snprintf(c->name, sizeof c->name, "%s alone, a %.0f deg course change", sc->ships[i].id, ec->step / AB_DEG);
 		c->kind = EVAL_STEP;
 		c->ship = i;
-		c->status = run_metrics(tmp, NULL, ec->margin, NULL, NULL, NULL, &c->m, &out->rhs, err);
+		c->status = run_metrics(tmp, NULL, ec->margin, NULL, NULL, NULL, sens_for(sv, tmp), &c->m, &out->rhs, err);
 		c->clearance = AB_INF; /* alone: nothing to clear */
 		c->time_to_limit = AB_INF;
 		out->runs++;
+		sens_case(sv, out, out->ncases - 1);
 		if (c->status == AB_ENOMEM || c->status == AB_EINPUT)
 			s = c->status;
 	}
@@ -449,6 +573,50 @@ ab_status evaluate_design(const struct scenario *base, const struct design *d, c
 	ab_free(snaps.s);
 	ab_free(tmp);
 	ab_free(sc);
+	return s;
+}
+
+ab_status evaluate_design(const struct scenario *base, const struct design *d, const double *x,
+                          const struct evaluate_config *ec, struct evaluation *out, ab_error *err)
+{
+	return evaluate_all(base, d, x, ec, out, NULL, err);
+}
+
+const char *evaluate_sens_refusal(const struct scenario *base, const struct design *d,
+                                  const struct evaluate_config *ec)
+{
+	if (ec->nwindows > 0)
+		return "a study with failure windows has no smooth path (a failure captures the state, and its runs branch "
+		       "from snapshots)";
+	if (!d || d->n == 0 || d->n > WORLD_MAX_SENS)
+		return "sensitivities take 1 to 4 design variables";
+	for (size_t j = 0; j < d->n; j++) {
+		size_t off;
+		if (gain_of(base, d->path[j], &off) < 0)
+			return "sensitivities take only control-law gains (ships.<id>.controller.kp or .kd) as design "
+			       "variables: the right-hand side reads them, and they do not move the start";
+	}
+	return NULL;
+}
+
+ab_status evaluate_design_sens(const struct scenario *base, const struct design *d, const double *x,
+                               const struct evaluate_config *ec, struct evaluation *out,
+                               const struct evaluate_sens *sens, ab_error *err)
+{
+	const char *why = evaluate_sens_refusal(base, d, ec);
+	if (why)
+		return ab_fail(err, AB_EUSAGE, "%s", why);
+	struct sens_eval *sv = ab_calloc(1, sizeof *sv);
+	if (!sv)
+		return ab_fail(err, AB_ENOMEM, "out of memory");
+	sv->d = d;
+	sv->es = sens;
+	for (size_t j = 0; j < d->n; j++) {
+		memset(&sens->plus[j], 0, sizeof sens->plus[j]);
+		memset(&sens->minus[j], 0, sizeof sens->minus[j]);
+	}
+	ab_status s = evaluate_all(base, d, x, ec, out, sv, err);
+	ab_free(sv);
 	return s;
 }
 

@@ -79,6 +79,29 @@ struct evaluation {
 AB_NODISCARD ab_status evaluate_design(const struct scenario *base, const struct design *d, const double *x,
                                        const struct evaluate_config *ec, struct evaluation *out, ab_error *err);
 
+/* Derivatives of an evaluation by the world's forward sensitivities (docs/studies.md §5,
+ * docs/theory/integration.md §6): for design variable j, plus[j] and minus[j] are the
+ * evaluation with every case's metrics taken from the samples at p +- h[j] e_j on the
+ * linearised trajectory, so that any function F of an evaluation has the derivative
+ * (F(plus[j]) - F(minus[j])) / (2 h[j]) along that path. */
+struct evaluate_sens {
+	double h[STUDY_MAX_VARS];          /* [unit of the variable] perturbation of each (> 0) */
+	struct evaluation *plus, *minus;   /* d->n each, filled by evaluate_design_sens */
+};
+
+/* Why sensitivities cannot serve d and ec (a sentence for an error), NULL when they can:
+ * the design variables must be control-law gains (`ships.<id>.controller.kp` or `.kd`),
+ * at most WORLD_MAX_SENS, and the cases free of failure windows (their failures capture
+ * the state and branch from snapshots: not smooth paths). */
+const char *evaluate_sens_refusal(const struct scenario *base, const struct design *d,
+                                  const struct evaluate_config *ec);
+
+/* evaluate_design with the sensitivities of every case: out as evaluate_design's, sens's
+ * plus and minus filled. AB_EUSAGE when evaluate_sens_refusal refuses. */
+AB_NODISCARD ab_status evaluate_design_sens(const struct scenario *base, const struct design *d, const double *x,
+                                            const struct evaluate_config *ec, struct evaluation *out,
+                                            const struct evaluate_sens *sens, ab_error *err);
+
 /* The scenario of case k of an evaluation of x (the nominal: the design applied, the
  * failures taken out; a window: its failure at the worst instant; a perturbed case: its
  * field changed) into out, and the --set pairs that make it from base's file beside the

@@ -23,6 +23,10 @@
 #define FAILED_G -1e3   /* [SI] the margin of a case whose run failed: far outside, but finite */
 #define TTL_CAP 1e4     /* [s] a time to react that never ends, for the optimiser */
 #define FD_STEP 1e-4    /* [-] central differences' step, relative to each variable's range */
+/* [-] the sensitivities' perturbed samples' step, relative to each variable's range: the
+ * samples lie on the linearised trajectory, so there is no integration noise to step over,
+ * and rounding costs ~1e-16/1e-6 = 1e-10 relative (docs/theory/integration.md §6 eq. 3) */
+#define SENS_STEP 1e-6
 
 const struct study_kind *const study_kinds[] = {&study_clearance, &study_gains, &study_disengage, NULL};
 
@@ -34,6 +38,7 @@ struct study {
 	const struct backend *backend;
 	struct design d;
 	struct evaluate_config ec;
+	int sens;                         /* [-] 1: gradients by forward sensitivities, 0: central differences */
 	run_tables *table;
 	struct study_result res;
 	struct study_eval *hist;
@@ -371,12 +376,66 @@ static ab_status differences(study *st, const double *x, double *df, double *dg,
 	return s;
 }
 
+/* f and g of an evaluation as the back-end sees them (the smooth constraints). */
+static void f_and_g(const study *st, const double *x, const struct evaluation *ev, double *f, double *g)
+{
+	struct study_constraint c[STUDY_MAX_CONSTRAINTS];
+	constraints(st, ev, 1, c);
+	*f = st->kind->objective(st, x, ev);
+	for (size_t i = 0; i < st->res.m; i++)
+		g[i] = c[i].g;
+}
+
+/* The gradients of f and g at x by the world's forward sensitivities: one evaluation
+ * whose every case gives the metrics at x +- h e_j on its linearised trajectory; f and g
+ * of those, by central difference (docs/studies.md §5). The evaluation is the study's. */
+static ab_status sensitivities(study *st, const double *x, double *df, double *dg, ab_error *err)
+{
+	size_t n = st->d.n, m = st->res.m;
+	struct evaluation *ev = ab_calloc(1 + 2 * n, sizeof *ev);
+	if (!ev)
+		return ab_fail(err, AB_ENOMEM, "out of memory");
+	struct evaluate_sens es;
+	memset(&es, 0, sizeof es);
+	es.plus = ev + 1;
+	es.minus = ev + 1 + n;
+	double xc[STUDY_MAX_VARS];
+	for (size_t i = 0; i < n; i++) {
+		xc[i] = fmin(st->d.hi[i], fmax(st->d.lo[i], x[i]));
+		es.h[i] = SENS_STEP * (st->d.hi[i] - st->d.lo[i]);
+	}
+	ab_status s = evaluate_design_sens(st->base, &st->d, xc, &st->ec, &ev[0], &es, err);
+	if (s == AB_OK) {
+		st->res.evals++;
+		st->res.runs += ev[0].runs;
+	}
+	for (size_t j = 0; s == AB_OK && j < n; j++) {
+		double xp[STUDY_MAX_VARS], xm[STUDY_MAX_VARS], fp, fm, gp[STUDY_MAX_CONSTRAINTS], gm[STUDY_MAX_CONSTRAINTS];
+		memcpy(xp, xc, n * sizeof xc[0]);
+		memcpy(xm, xc, n * sizeof xc[0]);
+		xp[j] += es.h[j];
+		xm[j] -= es.h[j];
+		f_and_g(st, xp, &es.plus[j], &fp, gp);
+		f_and_g(st, xm, &es.minus[j], &fm, gm);
+		df[j] = (fp - fm) / (2.0 * es.h[j]);
+		for (size_t i = 0; i < m; i++)
+			dg[i * n + j] = (gp[i] - gm[i]) / (2.0 * es.h[j]);
+	}
+	ab_free(ev);
+	return s;
+}
+
+ab_status study_gradient(study *st, const double *x, double *df, double *dg, ab_error *err)
+{
+	return st->sens ? sensitivities(st, x, df, dg, err) : differences(st, x, df, dg, err);
+}
+
 static ab_status problem_eval(void *ctx, const double *x, double *f, double *g, double *df, double *dg, ab_error *err)
 {
 	study *st = ctx;
 	ab_status s = study_evaluate(st, x, f, g, NULL, NULL, err);
 	if (s == AB_OK && df)
-		s = differences(st, x, df, dg, err);
+		s = study_gradient(st, x, df, dg, err);
 	if (s != AB_OK && st->failure == AB_OK) {
 		st->failure = s;
 		if (err)
@@ -412,6 +471,26 @@ static void start_point(const study *st, int k, double *x)
 		double u = fmod(0.5 + (double)(k + st->spec.seed) * a, 1.0);
 		x[i] = st->d.lo[i] + u * (st->d.hi[i] - st->d.lo[i]);
 	}
+}
+
+/* A study whose gradients sensitivities can give: a gains study (its objective and
+ * constraints are means and extremes over the samples, none an event's time; an UNREP
+ * clearance error alongside is measured from the time on station: refused), on
+ * smooth paths (evaluate_sens_refusal). */
+static ab_status sens_check(study *st, ab_error *err)
+{
+	const char *why = NULL;
+	if (st->kind != &study_gains)
+		why = "only the gains study takes them (the disengage study's objective is a time of events, which has "
+		      "no sensitivities, and the clearance study searches without gradients)";
+	else if (isfinite(st->spec.max_error))
+		why = "the RMS clearance error alongside is measured from the time on station, an event's time";
+	else
+		why = evaluate_sens_refusal(st->base, &st->d, &st->ec);
+	if (why)
+		return ab_fail(err, AB_EINPUT, "study.gradient `sensitivities`: %s; use `differences`", why);
+	st->sens = 1;
+	return AB_OK;
 }
 
 /* The step cases of a gains study: each ship whose controller a design variable names. */
@@ -453,10 +532,10 @@ study *study_create(const struct scenario *sc, const char *kind, const struct ba
 	}
 	if (s == AB_OK && !(st->kind = find_kind(st->spec.kind, err)))
 		s = AB_EINPUT;
-	if (s == AB_OK && st->spec.gradient[0] && strcmp(st->spec.gradient, "differences") != 0)
-		s = ab_fail(err, AB_EINPUT,
-		            "study.gradient `%s`: only central differences are built (`differences`); CVODES forward "
-		            "sensitivities are not yet",
+	if (s == AB_OK && st->spec.gradient[0] && strcmp(st->spec.gradient, "differences") != 0 &&
+	    strcmp(st->spec.gradient, "sensitivities") != 0)
+		s = ab_fail(err, AB_EINPUT, "study.gradient `%s`: `differences` (central differences) or `sensitivities` "
+		                            "(CVODES forward sensitivities, smooth studies)",
 		            st->spec.gradient);
 	if (s == AB_OK && !st->spec.backend[0])
 		ab_strlcpy(st->spec.backend, st->kind->backend, sizeof st->spec.backend);
@@ -482,6 +561,8 @@ study *study_create(const struct scenario *sc, const char *kind, const struct ba
 		if (st->res.m > STUDY_MAX_CONSTRAINTS)
 			s = ab_fail(err, AB_EINPUT, "the study has %zu constraints, at most %d", st->res.m, STUDY_MAX_CONSTRAINTS);
 	}
+	if (s == AB_OK && !strcmp(st->spec.gradient, "sensitivities"))
+		s = sens_check(st, err);
 	if (s) {
 		study_destroy(st);
 		return NULL;

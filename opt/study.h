@@ -181,6 +181,11 @@ struct scenario_study *study_spec(study *st);
 /* on: every window searched across its whole grid (the kind's before() grid, the checks of
  * an answer); off: designs near one searched in full are searched around its hints. */
 void study_full_windows(study *st, int on);
+
+/* The gradients the back-end gets at x: df[n] and dg[m][n] row by row, by the study's
+ * method (study.gradient: central differences, or forward sensitivities). Their
+ * evaluations count as the study's. */
+AB_NODISCARD ab_status study_gradient(study *st, const double *x, double *df, double *dg, ab_error *err);
 const struct scenario *study_base(const study *st);
 struct study_result *study_result_mut(study *st);
 struct design *study_design_mut(study *st);

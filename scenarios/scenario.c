@@ -726,7 +726,8 @@ static const schema_field study_fields[] = {
 	SF_INT(ST, "seed", seed, 0, 1, 0, 1000000000, "seed of the starting points and of the stochastic back-ends"),
 	SF_QTYR(ST, "tol", tol, 0, UNITS_D_NONE, 1e-3, 1e-8, 0.1, "relative tolerance of the design variables"),
 	SF_STR(ST, "gradient", gradient, 0, "",
-	       "Ipopt's gradients: `differences` (central differences, the default and for now the only one)"),
+	       "Ipopt's gradients: `differences` (central differences, the default) or `sensitivities` (CVODES forward "
+	       "sensitivities: gains studies without failure windows)"),
 };
 #undef ST
 static const schema study_schema = SCHEMA_DEF("study", study_fields, check_study,

@@ -35,7 +35,7 @@ target_include_directories(test_ctl_registry PRIVATE ${CMAKE_SOURCE_DIR})
 add_test(NAME unit/test_ctl_registry COMMAND ${ABEAM_LAUNCH} $<TARGET_FILE:test_ctl_registry>)
 set_tests_properties(unit/test_ctl_registry PROPERTIES ENVIRONMENT "${TEST_ENV}" TIMEOUT 300)
 # the tests that run the Ipopt back-end link its table directly (the CLI loads it as a module)
-set(IPOPT_TESTS test_backend test_study)
+set(IPOPT_TESTS test_backend test_study test_sens)
 foreach(src ${UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   set(extra)
@@ -61,7 +61,7 @@ set_tests_properties(unit/test_ab_alloc PROPERTIES LABELS faults)
 # check alone: checked by the sanitizer build, left out of valgrind (minutes there).
 # Their time limit is the sanitizer build's: test_study takes about 4 minutes there
 # beside the other tests on 2 cores (half a minute in a normal build).
-set_tests_properties(unit/test_study unit/test_backend unit/test_evaluate unit/test_plan unit/test_cli_plan PROPERTIES
+set_tests_properties(unit/test_study unit/test_backend unit/test_evaluate unit/test_plan unit/test_cli_plan unit/test_sens PROPERTIES
                      LABELS study TIMEOUT 900)
 # The quadrature kernels' tests (the interaction integrals and their table, the 2-D
 # sections' panel method, the sea spectra's integrals, the wave-load tables and the

@@ -1,8 +1,10 @@
 /*
- * test_sens.c - the world's forward sensitivities (sim/world.c, world_set_sensitivities)
- * against central differences of whole runs on the smooth overtaking (ship A's PD kp and
- * kd, no failure): the state at the end, and metrics taken from the perturbed samples;
- * misuse is refused.
+ * test_sens.c - the forward sensitivities: the world's (sim/world.c,
+ * world_set_sensitivities) against central differences of whole runs on the smooth
+ * overtaking (ship A's PD kp and kd, no failure), the state at the end and metrics taken
+ * from the perturbed samples, misuse refused; the gains study's (study.gradient:
+ * sensitivities) against differences of its evaluations, the studies it cannot serve
+ * refused with their reason, and Ipopt reaching the optimum it reaches on differences.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -15,7 +17,9 @@
 #include <string.h>
 #include <time.h>
 
+#include "opt/backend_ipopt.h"
 #include "opt/run.h"
+#include "opt/study.h"
 #include "scenarios/scenario.h"
 #include "sim/metrics.h"
 #include "sim/world.h"
@@ -227,11 +231,166 @@ static void test_misuse(void **state)
 	fixture_free(f);
 }
 
+/* ---- the gains study ------------------------------------------------------------------------ */
+
+static const char *const gains_vary =
+	"study.vary=[{path: ships.A.controller.kp, from: 1, to: 20}, {path: ships.A.controller.kd, from: 5 s, to: 200 s}]";
+
+/* overtaking.yaml with the sets, its gains study on Ipopt by gradient method `gradient`. */
+static study *gains_study(const char *gradient, const char *extra, struct scenario *sc, ab_error *e)
+{
+	struct shipfile_set set[3];
+	char buf[3][256];
+	const char *text[3] = {gains_vary, "study.backend=ipopt", extra};
+	size_t n = extra ? 3 : 2;
+	for (size_t i = 0; i < n; i++) {
+		snprintf(buf[i], sizeof buf[i], "%s", text[i]);
+		char *eq = strchr(buf[i], '=');
+		*eq = '\0';
+		set[i].path = buf[i];
+		set[i].value = eq + 1;
+	}
+	if (scenario_load(tu_src("scenarios/library/overtaking.yaml"), set, n, sc, e))
+		fail_msg("%s", e->msg);
+	ab_strlcpy(sc->study.gradient, gradient, sizeof sc->study.gradient);
+	return study_create(sc, "gains", &backend_ipopt, e);
+}
+
+/* f and g of the study at x (its smooth constraints, as the back-end sees them). */
+static void f_g(study *st, const double *x, double *f, double *g)
+{
+	ab_error e;
+	if (study_evaluate(st, x, f, g, NULL, NULL, &e))
+		fail_msg("%s", e.msg);
+}
+
+/* At the scenario's gains, the sensitivity gradient of the objective and of every
+ * constraint against central differences of whole evaluations. */
+static void test_study_gradient(void **state)
+{
+	(void)state;
+	struct scenario *sc = calloc(1, sizeof *sc);
+	ab_error e;
+	study *st = gains_study("sensitivities", NULL, sc, &e);
+	if (!st)
+		fail_msg("%s", e.msg);
+	assert_string_equal(study_result(st)->gradient, "sensitivities");
+	run_tables *tab = run_tables_create(sc, &e);
+	assert_non_null(tab);
+	study_set_table(st, tab);
+	size_t m = study_result(st)->m;
+	double x[2] = {sc->ships[0].ctl.kp, sc->ships[0].ctl.kd}, df[2], dg[2 * STUDY_MAX_CONSTRAINTS];
+	double t0 = now();
+	assert_int_equal(study_gradient(st, x, df, dg, &e), AB_OK);
+	double wall_s = now() - t0;
+	/* the differences: Richardson's extrapolation of central differences at steps h and
+	 * h/2, (4 D(h/2) - D(h)) / 3, truncation O(h^4), h = 1e-2 x. A study runs at rtol 1e-7
+	 * (no key changes it), and its objective is flat here (df/dkp = 2.5e-6 against f =
+	 * 1e-3): the whole runs' integration noise makes D(h) and D(h/2) differ by 1.1 %, and
+	 * d(ks clearance)/dkd of these differences is 1.2e-4 off the same derivative by
+	 * differences at rtol 1e-10 (test_against_differences), which the sensitivities match
+	 * to 2e-7. So the issue's 1e-4 is checked there, on the runs' metrics; here the
+	 * wiring is checked to 1e-2, the noise measured (the largest difference seen: 4e-3) */
+	for (int j = 0; j < 2; j++) {
+		double d[2][1 + STUDY_MAX_CONSTRAINTS];
+		for (int r = 0; r < 2; r++) {
+			double h = 1e-2 * x[j] / (r ? 2.0 : 1.0), xp[2] = {x[0], x[1]}, xm[2] = {x[0], x[1]};
+			xp[j] += h;
+			xm[j] -= h;
+			double fp, fm, gp[STUDY_MAX_CONSTRAINTS], gm[STUDY_MAX_CONSTRAINTS];
+			f_g(st, xp, &fp, gp);
+			f_g(st, xm, &fm, gm);
+			d[r][0] = (fp - fm) / (2.0 * h);
+			for (size_t i = 0; i < m; i++)
+				d[r][1 + i] = (gp[i] - gm[i]) / (2.0 * h);
+		}
+		double want = (4.0 * d[1][0] - d[0][0]) / 3.0;
+		printf("# D(h) %.9g, D(h/2) %.9g\n", d[0][0], d[1][0]);
+		printf("# d f / d x%d: sensitivities %.9g, differences %.9g\n", j, df[j], want);
+		tu_assert_rel(df[j], want, 1e-2);
+		for (size_t i = 0; i < m; i++) {
+			want = (4.0 * d[1][1 + i] - d[0][1 + i]) / 3.0;
+			printf("# d g%zu / d x%d: sensitivities %.9g, differences %.9g\n", i, j, dg[i * 2 + j], want);
+			tu_assert_rel(dg[i * 2 + j], want, 1e-2);
+		}
+	}
+	study_destroy(st);
+	/* the same gradient by the study's own differences, for the cost */
+	st = gains_study("differences", NULL, sc, &e);
+	study_set_table(st, tab);
+	t0 = now();
+	assert_int_equal(study_gradient(st, x, df, dg, &e), AB_OK);
+	printf("# one study gradient: sensitivities %.3f s, differences %.3f s\n", wall_s, now() - t0);
+	study_destroy(st);
+	run_tables_destroy(tab);
+	free(sc);
+}
+
+/* Studies the sensitivities cannot serve are refused with the reason. */
+static void test_study_refusals(void **state)
+{
+	(void)state;
+	struct scenario *sc = calloc(1, sizeof *sc);
+	ab_error e;
+	/* a failure window: not a smooth path */
+	assert_null(gains_study("sensitivities",
+	                        "study.failures=[{ship: A, kind: rudder_jam, from: 100 s, to: 200 s}]", sc, &e));
+	assert_non_null(strstr(e.msg, "failure windows has no smooth path"));
+	/* a design variable the right-hand side does not read: a start */
+	assert_null(gains_study("sensitivities",
+	                        "study.vary=[{path: ships.B.initial.y, from: -80 m, to: -50 m}]", sc, &e));
+	assert_non_null(strstr(e.msg, "only control-law gains"));
+	/* a study of event times */
+	struct scenario *u = calloc(1, sizeof *u);
+	if (scenario_load(tu_src("scenarios/library/unrep-calm.yaml"), NULL, 0, u, &e))
+		fail_msg("%s", e.msg);
+	ab_strlcpy(u->study.gradient, "sensitivities", sizeof u->study.gradient);
+	ab_strlcpy(u->study.backend, "ipopt", sizeof u->study.backend);
+	assert_null(study_create(u, "disengage", &backend_ipopt, &e));
+	assert_non_null(strstr(e.msg, "only the gains study"));
+	free(u);
+	free(sc);
+}
+
+/* Ipopt on the sensitivities reaches the optimum it reaches on differences. */
+static void test_ipopt_converges(void **state)
+{
+	(void)state;
+	double xs[2][2], fs[2];
+	for (int k = 0; k < 2; k++) {
+		struct scenario *sc = calloc(1, sizeof *sc);
+		ab_error e;
+		study *st = gains_study(k ? "sensitivities" : "differences", NULL, sc, &e);
+		if (!st)
+			fail_msg("%s", e.msg);
+		if (study_run(st, &e))
+			fail_msg("%s", e.msg);
+		const struct study_result *r = study_result(st);
+		assert_int_equal(r->status, STUDY_CONVERGED);
+		assert_string_equal(r->gradient, k ? "sensitivities" : "differences");
+		fs[k] = r->f;
+		xs[k][0] = r->x[0];
+		xs[k][1] = r->x[1];
+		printf("# ipopt on %s: f %.9g at kp %.6g, kd %.6g s; %d evaluations, %.2f s\n", r->gradient, r->f, r->x[0],
+		       r->x[1], r->evals, r->wall);
+		study_destroy(st);
+		free(sc);
+	}
+	/* test_study's tolerances for two searches of the same valley (gains_nlopt_and_ipopt_agree):
+	 * 1 % in the objective, 30 % in the gains */
+	tu_assert_rel(fs[1], fs[0], 1e-2);
+	tu_assert_rel(xs[1][0], xs[0][0], 0.3);
+	tu_assert_rel(xs[1][1], xs[0][1], 0.3);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_against_differences),
 		cmocka_unit_test(test_misuse),
+		cmocka_unit_test(test_study_gradient),
+		cmocka_unit_test(test_study_refusals),
+		cmocka_unit_test(test_ipopt_converges),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

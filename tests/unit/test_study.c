@@ -432,9 +432,9 @@ static void refusals(void **state)
 	assert_string_equal(study_result(st)->backend, "cobyla");
 	study_destroy(st);
 	sc->study.backend[0] = '\0';
-	ab_strlcpy(sc->study.gradient, "sensitivities", sizeof sc->study.gradient);
+	ab_strlcpy(sc->study.gradient, "adjoint", sizeof sc->study.gradient);
 	assert_null(study_create(sc, "gains", &backend_ipopt, &e));
-	assert_non_null(strstr(e.msg, "not yet"));
+	assert_non_null(strstr(e.msg, "`differences` (central differences) or `sensitivities`"));
 	free(sc);
 }
 
