@@ -588,6 +588,13 @@ const char *evaluate_sens_refusal(const struct scenario *base, const struct desi
 	if (ec->nwindows > 0)
 		return "a study with failure windows has no smooth path (a failure captures the state, and its runs branch "
 		       "from snapshots)";
+	/* PD course keeping (its course changes at given times) and no law are smooth; the
+	 * others switch at roots of the state (a zigzag's reversal, a waypoint, an UNREP
+	 * phase), at times the gains move */
+	for (size_t i = 0; i < base->nships; i++)
+		if (strcmp(base->ships[i].ctl.law, "pd") != 0 && strcmp(base->ships[i].ctl.law, "none") != 0)
+			return "a control law other than pd switches at times the gains move (a reversal, a waypoint, a "
+			       "phase): not a smooth path";
 	if (!d || d->n == 0 || d->n > WORLD_MAX_SENS)
 		return "sensitivities take 1 to 4 design variables";
 	for (size_t j = 0; j < d->n; j++) {

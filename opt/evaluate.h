@@ -91,7 +91,8 @@ struct evaluate_sens {
 
 /* Why sensitivities cannot serve d and ec (a sentence for an error), NULL when they can:
  * the design variables must be control-law gains (`ships.<id>.controller.kp` or `.kd`),
- * at most WORLD_MAX_SENS, and the cases free of failure windows (their failures capture
+ * at most WORLD_MAX_SENS, every ship on PD course keeping (or none: the other laws switch
+ * at roots of the state), and the cases free of failure windows (their failures capture
  * the state and branch from snapshots: not smooth paths). */
 const char *evaluate_sens_refusal(const struct scenario *base, const struct design *d,
                                   const struct evaluate_config *ec);

@@ -83,7 +83,7 @@ struct study_result {
 	struct study_constraint c[STUDY_MAX_CONSTRAINTS];
 	int binding;                         /* [-] index of the binding constraint */
 	struct evaluation at;                /* the evaluation of the optimum (its cases, the worst instants) */
-	int evals;                           /* [-] evaluations of the objective (a gradient counts 2n more) */
+	int evals;                           /* [-] evaluations of the objective (a gradient counts 2n more by differences, 1 by sensitivities) */
 	long runs;                           /* [-] worlds run, whole or branched */
 	double wall;                         /* [s] wall time */
 	char gradient[24];                   /* "", "differences" or "sensitivities" */

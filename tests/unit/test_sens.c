@@ -340,12 +340,15 @@ static void test_study_refusals(void **state)
 	assert_null(gains_study("sensitivities",
 	                        "study.vary=[{path: ships.B.initial.y, from: -80 m, to: -50 m}]", sc, &e));
 	assert_non_null(strstr(e.msg, "only control-law gains"));
-	/* a study of event times */
+	/* a law that switches at roots of the state: the UNREP's phases */
 	struct scenario *u = calloc(1, sizeof *u);
 	if (scenario_load(tu_src("scenarios/library/unrep-calm.yaml"), NULL, 0, u, &e))
 		fail_msg("%s", e.msg);
 	ab_strlcpy(u->study.gradient, "sensitivities", sizeof u->study.gradient);
 	ab_strlcpy(u->study.backend, "ipopt", sizeof u->study.backend);
+	assert_null(study_create(u, "gains", &backend_ipopt, &e));
+	assert_non_null(strstr(e.msg, "other than pd switches"));
+	/* a study of event times */
 	assert_null(study_create(u, "disengage", &backend_ipopt, &e));
 	assert_non_null(strstr(e.msg, "only the gains study"));
 	free(u);
