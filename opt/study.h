@@ -83,7 +83,7 @@ struct study_result {
 	struct study_constraint c[STUDY_MAX_CONSTRAINTS];
 	int binding;                         /* [-] index of the binding constraint */
 	struct evaluation at;                /* the evaluation of the optimum (its cases, the worst instants) */
-	int evals;                           /* [-] evaluations of the objective (a gradient counts 2n more) */
+	int evals;                           /* [-] evaluations of the objective (a gradient counts 2n more by differences, 1 by sensitivities) */
 	long runs;                           /* [-] worlds run, whole or branched */
 	double wall;                         /* [s] wall time */
 	char gradient[24];                   /* "", "differences" or "sensitivities" */
@@ -181,6 +181,11 @@ struct scenario_study *study_spec(study *st);
 /* on: every window searched across its whole grid (the kind's before() grid, the checks of
  * an answer); off: designs near one searched in full are searched around its hints. */
 void study_full_windows(study *st, int on);
+
+/* The gradients the back-end gets at x: df[n] and dg[m][n] row by row, by the study's
+ * method (study.gradient: central differences, or forward sensitivities). Their
+ * evaluations count as the study's. */
+AB_NODISCARD ab_status study_gradient(study *st, const double *x, double *df, double *dg, ab_error *err);
 const struct scenario *study_base(const study *st);
 struct study_result *study_result_mut(study *st);
 struct design *study_design_mut(study *st);
